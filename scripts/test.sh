@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The project's test command (README "Run the tests"; .ci/run calls exactly this).
+#  1. installs the Debian packages (scripts/install-deps.sh),
+#  2. builds Release and runs the whole ctest suite (unit + e2e),
+#  3. builds the unit tests with AddressSanitizer + UndefinedBehaviorSanitizer and runs them,
+#  4. runs the parser fuzzer (libFuzzer, clang) for BBX_FUZZ_SECONDS (default 60) on the corpus.
+# Build trees: build/release, build/asan, build/fuzz. Exit status non-zero on any failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=${BBX_JOBS:-$(nproc)}
+
+bash scripts/install-deps.sh
+
+echo "== release build + all tests"
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build/release -j "$jobs"
+ctest --test-dir build/release --output-on-failure -j "$jobs"
+
+echo "== ASan + UBSan build + unit tests"
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBBX_SANITIZE=ON \
+      -DBBX_BUILD_BENCH=OFF -DBBX_BUILD_RIG=OFF
+cmake --build build/asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE e2e
+
+echo "== fuzz the dump parser for ${BBX_FUZZ_SECONDS:-60} s"
+bash fuzz/run.sh "${BBX_FUZZ_SECONDS:-60}"
