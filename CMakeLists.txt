@@ -33,11 +33,9 @@ endif()
 
 # Libraries (data flows one way: parse -> calib / fusion; sim feeds tests and the rig).
 add_subdirectory(libs/parse)
-foreach(lib sim calib fusion)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/libs/${lib}/CMakeLists.txt)
-    add_subdirectory(libs/${lib})
-  endif()
-endforeach()
+add_subdirectory(libs/sim)
+add_subdirectory(libs/calib)
+add_subdirectory(libs/fusion)
 
 add_subdirectory(apps)
 
@@ -51,6 +49,8 @@ endif()
 if(BBX_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
-if(BBX_BUILD_RIG AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/firmware/sim/CMakeLists.txt)
+# The firmware rig (GPL-3.0-or-later, links simavr) runs the real AVR firmware; it also carries the
+# end-to-end tests (ctest label e2e).
+if(BBX_BUILD_RIG)
   add_subdirectory(firmware/sim)
 endif()

@@ -1,6 +1,5 @@
 # Thin CLI11 front ends, one folder each.
-foreach(app bbx-parse bbx-sim bbx-calib bbx-fuse)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
-    add_subdirectory(${app})
-  endif()
-endforeach()
+add_subdirectory(bbx-parse)
+add_subdirectory(bbx-sim)
+add_subdirectory(bbx-calib)
+add_subdirectory(bbx-fuse)

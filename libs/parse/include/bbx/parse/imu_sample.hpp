@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 
 #include <Eigen/Core>
 
@@ -14,13 +15,29 @@ namespace bbx::parse {
 enum SampleFlag : std::uint32_t {
   flag_accel_saturated = 1u << 0,   ///< an accel axis at int16 limit (-32768 or 32767)
   flag_gyro_saturated = 1u << 1,    ///< a gyro axis at int16 limit
-  flag_mag_overflow = 1u << 2,      ///< AK8963 HOFL set, or |h| beyond the measurement range
-  flag_mag_not_ready = 1u << 3,     ///< AK8963 reading not fresh (no DRDY): value repeated
+  flag_mag_overflow = 1u << 2,      ///< |h| beyond the AK8963 measurement range (HOFL)
+  flag_mag_not_ready = 1u << 3,     ///< reserved: format 1 records carry no ST1/ST2
   flag_index_gap = 1u << 4,         ///< one or more sample indices missing before this one
-  flag_index_duplicate = 1u << 5,   ///< same index as an earlier accepted sample
+  flag_index_duplicate = 1u << 5,   ///< another line for the same slot was rejected
   flag_no_checksum = 1u << 6,       ///< record line carried no checksum (older firmware)
   flag_trigger = 1u << 7,           ///< the sample at which the crash trigger fired
 };
+
+/// Every flag with its name as in docs/dump-format.md 6.3 (checked by grammar_doc_test).
+struct SampleFlagInfo {
+  SampleFlag flag;
+  std::string_view name;
+};
+inline constexpr std::array<SampleFlagInfo, 8> sample_flags{{
+    {flag_accel_saturated, "flag_accel_saturated"},
+    {flag_gyro_saturated, "flag_gyro_saturated"},
+    {flag_mag_overflow, "flag_mag_overflow"},
+    {flag_mag_not_ready, "flag_mag_not_ready"},
+    {flag_index_gap, "flag_index_gap"},
+    {flag_index_duplicate, "flag_index_duplicate"},
+    {flag_no_checksum, "flag_no_checksum"},
+    {flag_trigger, "flag_trigger"},
+}};
 
 struct RawTriple {
   std::array<std::int16_t, 3> xyz{};
@@ -28,9 +45,9 @@ struct RawTriple {
 };
 
 struct ImuSample {
-  std::uint32_t index = 0;         ///< firmware sample index (record number in the ring buffer)
+  std::uint32_t index = 0;         ///< ring slot number: (sram_address - ring start) / record bytes
   std::uint32_t sram_address = 0;  ///< SRAM byte address the record was stored at
-  double t_s = 0.0;                ///< seconds from the trigger sample (or the first sample)
+  double t_s = 0.0;                ///< seconds from the trigger sample (or the oldest sample); nan if unknown
   Eigen::Vector3d accel_mps2 = Eigen::Vector3d::Zero();  ///< MPU frame, datasheet scale
   Eigen::Vector3d gyro_rads = Eigen::Vector3d::Zero();   ///< MPU frame, datasheet scale
   Eigen::Vector3d mag_uT = Eigen::Vector3d::Zero();      ///< AK8963 frame, ASA applied

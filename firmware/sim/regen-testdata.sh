@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Regenerates testdata/rig/: one folder per bundled scenario with the dump the firmware prints on
+# the rig (dump.txt), what the virtual chips latched at every tick (mpu_log.csv, mag_log.csv, in
+# scenario time), the scenario's truth from bbx-sim (sim.json: seed, true errors, crash truth) and
+# the command used (command.txt). The per-tick motion truth is not stored (megabytes per run):
+# `bbx-sim <scenario> --truth truth.csv --samples s.csv` regenerates it exactly from scenario and
+# seed. Deterministic: the same ELF, scenario and seed give the same bytes. Run through CMake,
+# which builds everything first:
+#   cmake --build <build-dir> --target rig-testdata
+# or by hand: regen-testdata.sh BBX_RIG BBX_SIM FIRMWARE_ELF REPO_DIR [scenario-name...]
+set -euo pipefail
+rig=$1 sim=$2 elf=$3 repo=$4
+shift 4
+out_root=$repo/testdata/rig
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# name | scenario file | extra bbx-rig options (console input on top of the scenario's events)
+table() {
+  cat <<TABLE
+e2e_short_crash|firmware/sim/tests/scenarios/e2e_short_crash.json|
+factory_calibration|testdata/scenarios/factory_calibration.json|
+simulation_1|testdata/scenarios/simulation_1.json|--serial 0.2:M1\\n
+simulation_2|testdata/scenarios/simulation_2.json|--serial 91:x
+city_drive_frontal_crash|testdata/scenarios/city_drive_frontal_crash.json|
+side_impact|testdata/scenarios/side_impact.json|
+rollover|testdata/scenarios/rollover.json|--serial 27:x
+TABLE
+}
+
+table | while IFS='|' read -r name scenario extra; do
+  if [ $# -gt 0 ] && [[ " $* " != *" $name "* ]]; then continue; fi
+  dir=$out_root/$name
+  mkdir -p "$dir"
+  # shellcheck disable=SC2086  # extra is a list of options
+  "$rig" --elf "$elf" --scenario "$repo/$scenario" $extra -o "$dir/dump.txt" \
+    --mpu-log "$dir/mpu_log.csv" --mag-log "$dir/mag_log.csv" --report "$work/$name.json"
+  "$sim" "$repo/$scenario" --truth "$work/$name.truth.csv" --samples "$work/$name.samples.csv" \
+    --sim-json "$dir/sim.json"
+  printf '%s\n' "bbx-rig --elf firmware/build/blackbox.elf --scenario $scenario $extra" > "$dir/command.txt"
+  echo "rig-testdata: $name done"
+done

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <bbx/rig/keypad.hpp>
+
+namespace bbx::rig {
+
+std::optional<Button> button_from_name(std::string_view name) {
+  if (name == "select" || name == "centre" || name == "center") return Button::select;
+  if (name == "up") return Button::up;
+  if (name == "down") return Button::down;
+  if (name == "left") return Button::left;
+  if (name == "right") return Button::right;
+  if (name == "none") return Button::none;
+  return std::nullopt;
+}
+
+}  // namespace bbx::rig

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <bbx/rig/keypad.hpp>
+#include <bbx/rig/rig_run.hpp>
+#include <bbx/rig/scenario_signals.hpp>
+#include <bbx/sim/scenario_json.hpp>
+#include <bbx/sim/simulation.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+
+namespace bbx::rig {
+namespace {
+
+constexpr double console_baud = 115200.0;  // HARDWARE.md: UART0 115200 8N1
+
+Button to_button(bbx::sim::Button b) {
+  switch (b) {
+    case bbx::sim::Button::select: return Button::select;
+    case bbx::sim::Button::up: return Button::up;
+    case bbx::sim::Button::down: return Button::down;
+    case bbx::sim::Button::left: return Button::left;
+    case bbx::sim::Button::right: return Button::right;
+  }
+  return Button::none;
+}
+
+}  // namespace
+
+RigRun run_rig(const RigParams& p) {
+  const bbx::sim::Scenario scenario = bbx::sim::load_scenario_file(p.scenario_path);
+  const auto problems = scenario.validate();
+  if (!problems.empty())
+    throw std::runtime_error("bbx-rig: " + p.scenario_path + ": " + problems.front());
+  RigRun out;
+  out.seed = p.seed.value_or(scenario.seed);
+  out.scenario_duration_s = scenario.duration_s();
+
+  bbx::sim::Simulation sim(scenario, out.seed);
+  ScenarioSignals signals(sim, p.keep_latch_log);
+  BoardConfig cfg;
+  cfg.seed = out.seed;
+  cfg.imu_present = p.imu_present;
+  cfg.who_am_i = p.who_am_i;
+  Board board(cfg, signals);
+  board.load_elf(p.elf_path);
+
+  std::mt19937_64 garbage(out.seed ^ 0x6A09E667F3BCC908ull);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (const auto& s : sim.nmea()) {
+    std::string bytes = s.text;
+    if (p.gps_garbage_fraction > 0.0)
+      for (char& c : bytes)
+        if (u01(garbage) < p.gps_garbage_fraction) c = static_cast<char>(garbage() & 0xFFu);
+    board.queue_uart_input(3, s.t_s, std::move(bytes), static_cast<double>(scenario.gps.baud));
+    ++out.nmea_sentences;
+  }
+  for (const auto& e : sim.events()) {
+    if (e.kind == bbx::sim::EventKind::serial) {
+      board.queue_uart_input(0, e.t_s, e.text, console_baud);
+    } else {
+      board.queue_keypad_mv(e.t_s, keypad_mv(to_button(e.button)));
+      board.queue_keypad_mv(e.t_s + e.hold_s, keypad_mv(Button::none));
+    }
+    ++out.scenario_events;
+  }
+
+  for (const SerialInput& in : p.extra_serial) {
+    board.queue_uart_input(0, in.t_s, in.text, console_baud);
+    ++out.scenario_events;
+  }
+
+  StopCondition stop;
+  stop.marker_line = p.marker_line;
+  stop.duty_begin_prefix = p.duty_begin_prefix;
+  stop.duty_end_prefix = p.duty_end_prefix;
+  stop.time_limit_s = p.time_limit_s.value_or(out.scenario_duration_s + 300.0);
+  out.run = board.run(stop);
+  out.counters = board.counters();
+  out.signal_timing_mismatches = signals.timing_mismatches();
+  out.uart0 = board.uart0_output();
+  out.mpu_log = signals.mpu_log();
+  out.mag_log = signals.mag_log();
+  return out;
+}
+
+void write_mpu_log_csv(std::ostream& out, const std::vector<LatchedMpu>& log) {
+  out << "t_s,ax_raw,ay_raw,az_raw,temp_raw,gx_raw,gy_raw,gz_raw,accel_fs_code,gyro_fs_code\n";
+  char buf[160];
+  for (const LatchedMpu& m : log) {
+    const MpuReading& r = m.reading;
+    std::snprintf(buf, sizeof buf, "%.7f,%d,%d,%d,%d,%d,%d,%d,%d,%d\n", m.t_s, r.accel_raw[0],
+                  r.accel_raw[1], r.accel_raw[2], r.temp_raw, r.gyro_raw[0], r.gyro_raw[1],
+                  r.gyro_raw[2], m.accel_fs_code, m.gyro_fs_code);
+    out << buf;
+  }
+}
+
+void write_mag_log_csv(std::ostream& out, const std::vector<LatchedMag>& log) {
+  out << "t_s,hx_raw,hy_raw,hz_raw,overflow\n";
+  char buf[96];
+  for (const LatchedMag& m : log) {
+    std::snprintf(buf, sizeof buf, "%.7f,%d,%d,%d,%d\n", m.t_s, m.reading.h_raw[0],
+                  m.reading.h_raw[1], m.reading.h_raw[2], m.reading.overflow ? 1 : 0);
+    out << buf;
+  }
+}
+
+std::string rig_report_json(const RigParams& p, const RigRun& r) {
+  nlohmann::ordered_json j;
+  j["tool"] = "bbx-rig";
+  j["elf"] = p.elf_path;
+  j["scenario"] = p.scenario_path;
+  j["seed"] = r.seed;
+  j["imu_present"] = p.imu_present;
+  j["gps_garbage_fraction"] = p.gps_garbage_fraction;
+  nlohmann::ordered_json extra = nlohmann::ordered_json::array();
+  for (const SerialInput& in : p.extra_serial) extra.push_back({{"t_s", in.t_s}, {"text", in.text}});
+  j["extra_serial"] = extra;
+  j["stop_reason"] = to_string(r.run.reason);
+  j["scenario_duration_s"] = r.scenario_duration_s;
+  j["simulated_s"] = r.run.simulated_s;
+  j["wall_s"] = r.run.wall_s;
+  j["cpu_s"] = r.run.cpu_s;
+  j["cycles"] = r.run.cycles;
+  j["sleep_cycles"] = r.run.sleep_cycles;
+  const DutyStats& d = r.run.duty;
+  j["duty"] = {{"begin_line", p.duty_begin_prefix},
+               {"end_line", p.duty_end_prefix},
+               {"window_s", d.window_s},
+               {"window_wall_s", d.window_wall_s},
+               {"window_cpu_s", d.window_cpu_s},
+               {"awake_s", d.awake_s},
+               {"awake_fraction", d.window_s > 0 ? d.awake_s / d.window_s : 0.0},
+               {"sample_windows", d.windows},
+               {"mean_awake_fraction", d.mean_awake},
+               {"p99_awake_fraction", d.p99_awake},
+               {"max_awake_fraction", d.max_awake},
+               {"services", d.services},
+               {"mean_int_to_first_sleep_us", d.mean_service_us},
+               {"max_int_to_first_sleep_us", d.max_service_us},
+               {"mean_int_to_ack_us", d.mean_ack_us},
+               {"max_int_to_ack_us", d.max_ack_us}};
+  const BoardCounters& c = r.counters;
+  j["counters"] = {{"i2c_starts", c.i2c_starts},
+                   {"i2c_address_nacks", c.i2c_address_nacks},
+                   {"i2c_bytes_written", c.i2c_bytes_written},
+                   {"i2c_bytes_read", c.i2c_bytes_read},
+                   {"mpu_samples", c.mpu_samples},
+                   {"mpu_int_status_reads", c.mpu_int_status_reads},
+                   {"mag_measurements", c.mag_measurements},
+                   {"mag_overruns", c.mag_overruns},
+                   {"eeprom_write_cycles", c.eeprom_write_cycles},
+                   {"eeprom_busy_nacks", c.eeprom_busy_nacks},
+                   {"spi_bytes", c.spi_bytes},
+                   {"spi_bytes_unselected", c.spi_bytes_unselected},
+                   {"spi_both_selected", c.spi_both_selected},
+                   {"spi_mode_errors", c.spi_mode_errors},
+                   {"sram_protocol_errors", c.sram_protocol_errors},
+                   {"uart0_rx_bytes", c.uart0_rx_bytes},
+                   {"uart3_rx_bytes", c.uart3_rx_bytes},
+                   {"uart0_tx_bytes", c.uart0_tx_bytes},
+                   {"uart_baud_mismatch_bytes", c.uart_baud_mismatch_bytes},
+                   {"signal_timing_mismatches", r.signal_timing_mismatches},
+                   {"nmea_sentences", r.nmea_sentences},
+                   {"scenario_events", r.scenario_events}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace bbx::rig

@@ -1,0 +1,33 @@
+#pragma once
+// Writers of bbx-parse's output files (docs/bbx-parse.md): imu.csv, gps.csv, factory.json,
+// poweron.json, parse-report.json. Deterministic: the same ParseResult gives the same bytes. Every
+// file carries the input SHA-256 and the bbx version / git hash.
+#include <filesystem>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include <bbx/parse/dump.hpp>
+
+namespace bbx::parse {
+
+struct ReportOptions {
+  bool strict = false;   ///< recorded in parse-report.json (`strict`, `strict_ok`)
+};
+
+void write_imu_csv(std::ostream& out, const ParseResult& r);
+void write_gps_csv(std::ostream& out, const ParseResult& r);
+[[nodiscard]] std::string factory_json(const ParseResult& r);
+[[nodiscard]] std::string poweron_json(const ParseResult& r);
+[[nodiscard]] std::string report_json(const ParseResult& r, const ReportOptions& options);
+
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Creates `dir` if needed and writes the five files. Throws WriteError naming the file.
+void write_outputs(const std::filesystem::path& dir, const ParseResult& r,
+                   const ReportOptions& options);
+
+}  // namespace bbx::parse

@@ -1,0 +1,103 @@
+#pragma once
+// Typed records of a parsed dump: named-field sections (f, l, and the m/g headers), the unrolled IMU
+// log and the GPS log. Raw values are kept next to every decoded one.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <bbx/parse/grammar.hpp>
+#include <bbx/parse/imu_sample.hpp>
+
+namespace bbx::parse {
+
+/// One `name value` record as printed.
+struct FieldValue {
+  std::string text;             ///< value exactly as printed ("-" kept for empty text)
+  std::int64_t number = 0;      ///< numeric value (numeric types only)
+  bool checksummed = true;      ///< false if the line carried no checksum
+  std::size_t line = 0;         ///< 1-based input line
+  friend bool operator==(const FieldValue&, const FieldValue&) = default;
+};
+
+/// A named-field section or header: one optional value per row of its grammar table.
+struct NamedRecord {
+  bool present = false;          ///< the section (or header) appeared in the dump
+  std::size_t begin_line = 0;
+  std::size_t end_line = 0;      ///< 0 if the section was not closed
+  std::span<const FieldSpec> spec;
+  std::vector<std::optional<FieldValue>> values;  ///< same order as spec
+
+  [[nodiscard]] const FieldValue* find(std::string_view name) const;
+  /// Numeric value of a numeric field, if present.
+  [[nodiscard]] std::optional<std::int64_t> integer(std::string_view name) const;
+  /// Text of a text/token field ("" for `-`), if present.
+  [[nodiscard]] std::optional<std::string> text(std::string_view name) const;
+  /// Decoded `code` field: true for COD_SIM, false for COD_NAO, nullopt if absent or other value.
+  [[nodiscard]] std::optional<bool> yes_no(std::string_view name) const;
+};
+
+/// Ring-buffer geometry declared by an m or g header (docs/dump-format.md 6.1).
+struct RingGeometry {
+  std::uint32_t record_bytes = 0;
+  std::uint32_t start_address = 0;
+  std::uint32_t end_address = 0;      ///< exclusive
+  std::optional<std::uint32_t> first_address;  ///< oldest; nullopt = no records
+  std::optional<std::uint32_t> last_address;   ///< newest
+  [[nodiscard]] std::uint32_t slot_count() const {
+    return record_bytes == 0 ? 0 : (end_address - start_address) / record_bytes;
+  }
+};
+
+/// Unrolled MPU samples plus what the m header declared.
+struct ImuLog {
+  NamedRecord header;                          ///< m header fields (imu_header_fields)
+  std::optional<RingGeometry> ring;            ///< nullopt if the header did not give a usable ring
+  std::optional<double> sample_period_s;       ///< declared period
+  std::optional<std::uint32_t> trigger_address;
+  std::vector<ImuSample> samples;              ///< accepted samples, chronological
+  std::optional<std::size_t> trigger_sample;   ///< index into samples of the trigger sample
+  std::size_t expected_samples = 0;            ///< positions in the recorded range
+  std::size_t missing_samples = 0;             ///< expected - accepted
+  bool chronological = false;                  ///< false: ring unusable, samples in address order
+};
+
+/// One GPS message (gps_dados, B.1 lines 321-340) with its decoded values.
+struct GpsRecord {
+  std::uint32_t index = 0;
+  std::uint32_t sram_address = 0;
+  std::optional<std::uint32_t> mpu_address;    ///< GPS_ADR_SRAM; nullopt if -1
+  /// Raw text fields in gps_record_fields order from gps_first_text_field ("" = printed `-`).
+  std::array<std::string, gps_text_field_count> text;
+  bool valid_fix = false;                      ///< status == "A"
+  std::optional<double> lat_deg;               ///< WGS84, south negative
+  std::optional<double> lon_deg;               ///< WGS84, west negative
+  std::optional<double> speed_knots;
+  std::optional<double> speed_kmh;
+  std::optional<double> course_deg;
+  std::optional<double> altitude_m;
+  std::optional<double> pdop;
+  std::optional<double> hdop;
+  std::optional<double> vdop;
+  std::optional<int> satellites;
+  std::optional<double> t_s;                   ///< time of mpu_address on the IMU time base
+  std::uint32_t flags = 0;                     ///< SampleFlag bits (gap, duplicate, no checksum)
+  std::size_t line = 0;
+  /// Raw text of a g_record field by name ("" if not a text field).
+  [[nodiscard]] std::string_view raw(std::string_view name) const;
+};
+
+struct GpsLog {
+  NamedRecord header;                          ///< g header fields (gps_header_fields)
+  std::optional<RingGeometry> ring;
+  std::vector<GpsRecord> records;              ///< accepted messages, chronological
+  std::size_t expected_records = 0;
+  std::size_t missing_records = 0;
+  bool chronological = false;
+};
+
+}  // namespace bbx::parse

@@ -1,0 +1,252 @@
+#include <bbx/parse/export.hpp>
+
+#include <bbx/version.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace bbx::parse {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Fixed formats so output bytes are reproducible: SI values with 9 significant digits, t_s with
+// microseconds, degrees with 9 decimals. NaN prints "nan", an absent optional an empty cell.
+void put_g9(std::string& line, double v) { fmt::format_to(std::back_inserter(line), "{:.9g}", v); }
+
+void put_opt(std::string& line, const std::optional<double>& v, const char* format_is_fixed9) {
+  if (!v) return;
+  if (format_is_fixed9 != nullptr) {
+    fmt::format_to(std::back_inserter(line), "{:.9f}", *v);
+  } else {
+    put_g9(line, *v);
+  }
+}
+
+std::string provenance_comment(const ParseResult& r) {
+  return fmt::format("# bbx-parse {} git {} input_sha256 {} format_version {}\n", version_string,
+                     git_hash, r.input_sha256, r.format_version);
+}
+
+Json named_json(const NamedRecord& rec) {
+  Json fields = Json::object();
+  for (std::size_t i = 0; i < rec.spec.size(); ++i) {
+    const FieldSpec& spec = rec.spec[i];
+    if (i >= rec.values.size() || !rec.values[i]) {
+      fields[std::string(spec.name)] = nullptr;
+      continue;
+    }
+    const FieldValue& v = *rec.values[i];
+    Json f = Json::object();
+    if (int_range(spec.type)) {
+      f["value"] = v.number;
+    } else {
+      f["value"] = v.text == "-" ? std::string() : v.text;
+    }
+    if (spec.type == FieldType::code) {
+      f["meaning"] = v.number == code_yes ? "yes" : v.number == code_no ? "no" : "invalid";
+    }
+    f["unit"] = std::string(spec.unit);
+    f["defs_h"] = std::string(spec.defs_h);
+    f["line"] = v.line;
+    f["checksummed"] = v.checksummed;
+    fields[std::string(spec.name)] = std::move(f);
+  }
+  return fields;
+}
+
+Json header_json(const ParseResult& r, const char* section) {
+  Json j = Json::object();
+  j["tool"] = "bbx-parse";
+  j["bbx_version"] = version_string;
+  j["git_hash"] = git_hash;
+  j["source"] = r.source_name;
+  j["input_sha256"] = r.input_sha256;
+  j["format_version"] = r.format_version;
+  if (section != nullptr) j["section"] = section;
+  return j;
+}
+
+Json section_json(const ParseResult& r, const NamedRecord& rec, const char* section) {
+  Json j = header_json(r, section);
+  j["present"] = rec.present;
+  j["begin_line"] = rec.begin_line;
+  j["end_line"] = rec.end_line;
+  j["fields"] = named_json(rec);
+  return j;
+}
+
+Json count_json(const SectionCount& c) {
+  Json j = Json::object();
+  j["present"] = c.present;
+  j["lines"] = c.lines;
+  j["accepted"] = c.accepted;
+  j["rejected"] = c.rejected;
+  j["blank"] = c.blank;
+  if (c.declared) {
+    j["declared"] = *c.declared;
+  } else {
+    j["declared"] = nullptr;
+  }
+  return j;
+}
+
+template <class T>
+Json opt_json(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
+void write_file(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << bytes;
+  out.close();
+  if (!out) throw WriteError(fmt::format("{}: cannot write", path.string()));
+}
+
+}  // namespace
+
+void write_imu_csv(std::ostream& out, const ParseResult& r) {
+  out << provenance_comment(r);
+  out << "index,t_s,ax_mps2,ay_mps2,az_mps2,gx_rads,gy_rads,gz_rads,mx_uT,my_uT,mz_uT,"
+         "ax_raw,ay_raw,az_raw,gx_raw,gy_raw,gz_raw,mx_raw,my_raw,mz_raw,flags,sram_address,line\n";
+  std::string line;
+  for (const ImuSample& s : r.imu.samples) {
+    line.clear();
+    auto it = std::back_inserter(line);
+    fmt::format_to(it, "{},{:.6f}", s.index, s.t_s);
+    for (const Eigen::Vector3d* v : {&s.accel_mps2, &s.gyro_rads, &s.mag_uT}) {
+      for (Eigen::Index a = 0; a < 3; ++a) {
+        line.push_back(',');
+        put_g9(line, (*v)[a]);
+      }
+    }
+    for (const RawTriple* t : {&s.accel_raw, &s.gyro_raw, &s.mag_raw}) {
+      for (const std::int16_t c : t->xyz) fmt::format_to(it, ",{}", c);
+    }
+    fmt::format_to(it, ",{},{},{}\n", s.flags, s.sram_address, s.line);
+    out << line;
+  }
+}
+
+void write_gps_csv(std::ostream& out, const ParseResult& r) {
+  out << provenance_comment(r);
+  out << "index,sram_address,mpu_address,t_s,valid_fix,lat_deg,lon_deg,speed_kmh,speed_knots,"
+         "course_deg,altitude_m,pdop,hdop,vdop,satellites";
+  for (std::size_t k = gps_first_text_field; k < gps_record_fields.size(); ++k) {
+    out << ",raw_" << gps_record_fields[k].name;
+  }
+  out << ",flags,line\n";
+  std::string line;
+  for (const GpsRecord& g : r.gps.records) {
+    line.clear();
+    auto it = std::back_inserter(line);
+    fmt::format_to(it, "{},{},", g.index, g.sram_address);
+    if (g.mpu_address) fmt::format_to(it, "{}", *g.mpu_address);
+    line.push_back(',');
+    if (g.t_s) fmt::format_to(it, "{:.6f}", *g.t_s);
+    fmt::format_to(it, ",{},", g.valid_fix ? 1 : 0);
+    put_opt(line, g.lat_deg, "f9");
+    line.push_back(',');
+    put_opt(line, g.lon_deg, "f9");
+    for (const auto* v : {&g.speed_kmh, &g.speed_knots, &g.course_deg, &g.altitude_m, &g.pdop,
+                          &g.hdop, &g.vdop}) {
+      line.push_back(',');
+      put_opt(line, *v, nullptr);
+    }
+    line.push_back(',');
+    if (g.satellites) fmt::format_to(it, "{}", *g.satellites);
+    for (const std::string& t : g.text) {
+      line.push_back(',');
+      line += t;  // tokens cannot contain ',' or spaces (dump-format.md section 4)
+    }
+    fmt::format_to(it, ",{},{}\n", g.flags, g.line);
+    out << line;
+  }
+}
+
+std::string factory_json(const ParseResult& r) {
+  return section_json(r, r.factory, "f").dump(2) + "\n";
+}
+
+std::string poweron_json(const ParseResult& r) {
+  return section_json(r, r.poweron, "l").dump(2) + "\n";
+}
+
+std::string report_json(const ParseResult& r, const ReportOptions& options) {
+  Json j = header_json(r, nullptr);
+  j["input_bytes"] = r.input_bytes;
+  j["is_dump"] = r.is_dump;
+  j["version_line_seen"] = r.version_line_seen;
+  j["end_marker_seen"] = r.end_marker_seen;
+  j["strict"] = options.strict;
+  j["strict_ok"] = r.error_count() == 0;
+  Json counts = Json::object();
+  counts["total_lines"] = r.counts.total_lines;
+  counts["structural"] = r.counts.structural;
+  counts["console"] = r.counts.console;
+  counts["unknown"] = r.counts.unknown;
+  for (const SectionId s : all_sections) {
+    counts[std::string(1, section_letter(s))] = count_json(r.counts.of(s));
+  }
+  j["counts"] = std::move(counts);
+  Json imu = Json::object();
+  imu["header"] = named_json(r.imu.header);
+  imu["sample_period_s"] = opt_json(r.imu.sample_period_s);
+  imu["chronological"] = r.imu.chronological;
+  imu["samples"] = r.imu.samples.size();
+  imu["expected_samples"] = r.imu.expected_samples;
+  imu["missing_samples"] = r.imu.missing_samples;
+  imu["trigger_address"] = opt_json(r.imu.trigger_address);
+  if (r.imu.trigger_sample) {
+    const ImuSample& t = r.imu.samples[*r.imu.trigger_sample];
+    imu["trigger_sample"] = {{"row", *r.imu.trigger_sample}, {"index", t.index}, {"line", t.line}};
+  } else {
+    imu["trigger_sample"] = nullptr;
+  }
+  j["imu"] = std::move(imu);
+  Json gps = Json::object();
+  gps["header"] = named_json(r.gps.header);
+  gps["chronological"] = r.gps.chronological;
+  gps["records"] = r.gps.records.size();
+  gps["expected_records"] = r.gps.expected_records;
+  gps["missing_records"] = r.gps.missing_records;
+  j["gps"] = std::move(gps);
+  j["summary"] = {{"errors", r.error_count()}, {"warnings", r.warning_count()}};
+  Json diags = Json::array();
+  for (const Diagnostic& d : r.diagnostics) {
+    Json e = Json::object();
+    e["severity"] = std::string(to_string(d.severity));
+    e["kind"] = std::string(to_string(d.kind));
+    e["line"] = d.line;
+    e["section"] = d.section;
+    e["field"] = d.field;
+    e["message"] = d.message;
+    diags.push_back(std::move(e));
+  }
+  j["diagnostics"] = std::move(diags);
+  // Messages may quote raw input bytes: replace invalid UTF-8 rather than throw.
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+void write_outputs(const std::filesystem::path& dir, const ParseResult& r,
+                   const ReportOptions& options) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw WriteError(fmt::format("{}: cannot create directory: {}", dir.string(), ec.message()));
+  std::ostringstream imu;
+  write_imu_csv(imu, r);
+  write_file(dir / "imu.csv", imu.str());
+  std::ostringstream gps;
+  write_gps_csv(gps, r);
+  write_file(dir / "gps.csv", gps.str());
+  write_file(dir / "factory.json", factory_json(r));
+  write_file(dir / "poweron.json", poweron_json(r));
+  write_file(dir / "parse-report.json", report_json(r, options));
+}
+
+}  // namespace bbx::parse

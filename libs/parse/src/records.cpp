@@ -1,0 +1,68 @@
+#include <bbx/parse/dump.hpp>
+#include <bbx/parse/records.hpp>
+
+#include <algorithm>
+
+namespace bbx::parse {
+
+const FieldValue* NamedRecord::find(std::string_view name) const {
+  const auto idx = field_index(spec, name);
+  if (!idx || *idx >= values.size() || !values[*idx]) return nullptr;
+  return &*values[*idx];
+}
+
+std::optional<std::int64_t> NamedRecord::integer(std::string_view name) const {
+  const auto idx = field_index(spec, name);
+  if (!idx || !int_range(spec[*idx].type)) return std::nullopt;
+  const FieldValue* v = find(name);
+  if (v == nullptr) return std::nullopt;
+  return v->number;
+}
+
+std::optional<std::string> NamedRecord::text(std::string_view name) const {
+  const auto idx = field_index(spec, name);
+  if (!idx || int_range(spec[*idx].type)) return std::nullopt;
+  const FieldValue* v = find(name);
+  if (v == nullptr) return std::nullopt;
+  return v->text == "-" ? std::string() : v->text;
+}
+
+std::optional<bool> NamedRecord::yes_no(std::string_view name) const {
+  const auto idx = field_index(spec, name);
+  if (!idx || spec[*idx].type != FieldType::code) return std::nullopt;
+  const FieldValue* v = find(name);
+  if (v == nullptr) return std::nullopt;
+  if (v->number == code_yes) return true;
+  if (v->number == code_no) return false;
+  return std::nullopt;
+}
+
+std::string_view GpsRecord::raw(std::string_view name) const {
+  const auto idx = field_index(gps_record_fields, name);
+  if (!idx || *idx < gps_first_text_field) return {};
+  return text[*idx - gps_first_text_field];
+}
+
+const SectionCount& Counts::of(SectionId s) const {
+  switch (s) {
+    case SectionId::f: return f;
+    case SectionId::l: return l;
+    case SectionId::m: return m;
+    case SectionId::g: return g;
+  }
+  return f;
+}
+SectionCount& Counts::of(SectionId s) {
+  return const_cast<SectionCount&>(static_cast<const Counts&>(*this).of(s));
+}
+
+std::size_t ParseResult::error_count() const {
+  return static_cast<std::size_t>(std::count_if(
+      diagnostics.begin(), diagnostics.end(),
+      [](const Diagnostic& d) { return d.severity == Severity::error; }));
+}
+std::size_t ParseResult::warning_count() const {
+  return diagnostics.size() - error_count();
+}
+
+}  // namespace bbx::parse

@@ -1,0 +1,27 @@
+# bbx::fusion tests (ctest label `fusion`). Reference numbers in testdata/ref/ (README there).
+add_executable(bbx_fusion_tests
+  conversions_test.cpp
+  ecompass_test.cpp
+  fixed_format_test.cpp
+  fuse_behaviour_test.cpp
+  octave_reference_test.cpp
+  paper_equations_test.cpp
+  tilt_at_rest_test.cpp
+)
+target_link_libraries(bbx_fusion_tests PRIVATE bbx::fusion GTest::gtest_main)
+target_compile_definitions(bbx_fusion_tests PRIVATE
+  BBX_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../testdata"
+  BBX_FUSE_EXE="$<TARGET_FILE:bbx-fuse>")
+add_dependencies(bbx_fusion_tests bbx-fuse)
+bbx_target_warnings(bbx_fusion_tests)
+gtest_discover_tests(bbx_fusion_tests PROPERTIES LABELS fusion DISCOVERY_TIMEOUT 60)
+
+# Acceptance 3 needs the simulator (known truth) and bbx::calib to apply the calibration.
+if(TARGET bbx::sim AND TARGET bbx::calib)
+  add_executable(bbx_fusion_sim_tests sim_scenarios_test.cpp)
+  target_link_libraries(bbx_fusion_sim_tests PRIVATE bbx::fusion bbx::sim bbx::calib GTest::gtest_main)
+  target_compile_definitions(bbx_fusion_sim_tests PRIVATE
+    BBX_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../testdata")
+  bbx_target_warnings(bbx_fusion_sim_tests)
+  gtest_discover_tests(bbx_fusion_sim_tests PROPERTIES LABELS fusion DISCOVERY_TIMEOUT 60)
+endif()

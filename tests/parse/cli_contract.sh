@@ -1,0 +1,35 @@
+#!/bin/sh
+# bbx-parse CLI contract (issue 2): five outputs, SHA-256 = sha256sum of the input, exit codes.
+set -eu
+BIN=$1
+DATA=$2
+OUT=$3
+rm -rf "$OUT"
+mkdir -p "$OUT"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$BIN" "$DATA/dump-full.txt" -o "$OUT/full" 2>"$OUT/full.stderr" || fail "dump-full exit $?"
+sum=$(sha256sum "$DATA/dump-full.txt" | cut -d' ' -f1)
+for f in imu.csv gps.csv poweron.json factory.json parse-report.json; do
+  test -s "$OUT/full/$f" || fail "missing $f"
+  grep -q "$sum" "$OUT/full/$f" || fail "$f lacks input sha256 $sum"
+done
+header='index,t_s,ax_mps2,ay_mps2,az_mps2,gx_rads,gy_rads,gz_rads,mx_uT,my_uT,mz_uT,ax_raw,ay_raw,az_raw,gx_raw,gy_raw,gz_raw,mx_raw,my_raw,mz_raw,flags'
+sed -n 2p "$OUT/full/imu.csv" | grep -q "^$header" || fail "imu.csv header"
+grep -q "sha256 $sum" "$OUT/full.stderr" || fail "summary on stderr"
+
+# stdin gives the same data files
+"$BIN" - -o "$OUT/stdin" <"$DATA/dump-full.txt" 2>/dev/null || fail "stdin exit"
+cmp -s "$OUT/full/imu.csv" "$OUT/stdin/imu.csv" || fail "stdin imu.csv differs"
+
+rc() { set +e; "$@" >/dev/null 2>&1; r=$?; set -e; echo $r; }
+[ "$(rc "$BIN" "$DATA/no-such-file" -o "$OUT/x")" = 1 ] || fail "unreadable input must exit 1"
+[ "$(rc "$BIN")" = 2 ] || fail "usage error must exit 2"
+[ "$(rc "$BIN" "$DATA/corrupt/not-a-dump.txt" -o "$OUT/nd")" = 3 ] || fail "not a dump must exit 3"
+[ "$(rc "$BIN" "$DATA/corrupt/empty.txt" -o "$OUT/em")" = 3 ] || fail "empty must exit 3"
+[ "$(rc "$BIN" "$DATA/corrupt/bad-checksum.txt" -o "$OUT/bc")" = 0 ] || fail "non-strict must exit 0"
+[ "$(rc "$BIN" "$DATA/corrupt/bad-checksum.txt" -o "$OUT/bc" --strict)" = 4 ] || fail "strict must exit 4"
+[ "$(rc "$BIN" "$DATA/dump-full.txt" -o "$OUT/ok" --strict)" = 0 ] || fail "clean strict must exit 0"
+[ "$(rc "$BIN" "$DATA/dump-full.txt" -o /dev/null/x)" = 5 ] || fail "unwritable output must exit 5"
+[ "$(rc "$BIN" --help)" = 0 ] || fail "--help must exit 0"
+echo "cli contract ok"
