@@ -24,4 +24,4 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE e2e
 
 echo "== fuzz the dump parser for ${BBX_FUZZ_SECONDS:-60} s"
-bash fuzz/run.sh "${BBX_FUZZ_SECONDS:-60}" build/fuzz
+bash fuzz/run.sh "${BBX_FUZZ_SECONDS:-60}" "$PWD/build/fuzz"
