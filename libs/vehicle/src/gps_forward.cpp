@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -38,11 +39,16 @@ std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample
     std::size_t n;
   };
   std::vector<Interval> iv;
+  // After a crash pulse the car may slide or spin (velocity not along x): intervals are skipped
+  // until it has stopped, or for post_crash_skip_s.
+  double skip_until = -std::numeric_limits<double>::infinity();
+  const double max_rate = p.exclude_rate_dps * kDeg;
   for (std::size_t k = 0; k + 1 < fixes.size(); ++k) {
     const auto& fa = fixes[k];
     const auto& fb = fixes[k + 1];
     const double dt = fb.t_s - fa.t_s;
-    if (dt > p.gps_max_gap_s) {
+    if (fa.t_s < skip_until && fa.speed_mps < p.rest_speed_max_mps) skip_until = fa.t_s;
+    if (dt > p.gps_max_gap_s || fa.t_s < skip_until) {
       ++ev.gps_intervals_skipped;
       continue;
     }
@@ -56,7 +62,8 @@ std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample
     for (; it != s.end() && it->t_s < fb.t_s; ++it) {
       if ((it->flags & (parse::flag_accel_saturated | parse::flag_gyro_saturated |
                         parse::flag_index_gap)) != 0 ||
-          it->accel_mps2.norm() > p.exclude_accel_g * kG0) {
+          it->accel_mps2.norm() > p.exclude_accel_g * kG0 || it->gyro_rads.norm() > max_rate) {
+        if (it->accel_mps2.norm() > p.exclude_accel_g * kG0) skip_until = it->t_s + p.post_crash_skip_s;
         clean = false;
         break;
       }

@@ -35,6 +35,8 @@ std::vector<std::string> MountingParams::validate() const {
   check(e, gps_stamp_delay_s >= 0.0 && gps_stamp_delay_s <= 1.0, "gps_stamp_delay_s", "in [0, 1]");
   check(e, gps_max_gap_s > 0.0, "gps_max_gap_s", "> 0");
   check(e, exclude_accel_g > 1.0, "exclude_accel_g", "> 1");
+  check(e, post_crash_skip_s >= 0.0, "post_crash_skip_s", ">= 0");
+  check(e, exclude_rate_dps > 0.0, "exclude_rate_dps", "> 0");
   check(e, min_excitation_mps2sq > 0.0, "min_excitation_mps2sq", "> 0");
   check(e, level_road_sigma_deg >= 0.0, "level_road_sigma_deg", ">= 0");
   check(e, accel_offset_sigma_mps2 >= 0.0, "accel_offset_sigma_mps2", ">= 0");

@@ -39,11 +39,17 @@ struct MountingParams {
   /// Local gravity magnitude used by the rest test (m/s^2).
   double gravity_mps2 = 9.7808439;
   /// GPS records are stamped this long after their fix (s, 0..1; firmware format 1: 0.11-0.14 s).
-  double gps_stamp_delay_s = 0.12;
+  double gps_stamp_delay_s = 0.125;
   /// Consecutive fixes further apart than this are not paired (s, > 0).
   double gps_max_gap_s = 1.5;
   /// GPS intervals holding a sample with |accel| above this are skipped (g, > 1; crash pulses).
   double exclude_accel_g = 2.0;
+  /// ... and the intervals after such a pulse until the car stops, at most this long (s, >= 0):
+  /// a sliding or spinning car does not move along its x axis.
+  double post_crash_skip_s = 10.0;
+  /// GPS intervals holding a sample with |gyro| above this are skipped (deg/s, > 0; rollovers,
+  /// spins).
+  double exclude_rate_dps = 60.0;
   /// Minimum excitation sum over intervals of |a_long + i a_lat|^2 ((m/s^2)^2, > 0) for a
   /// forward estimate (about 5 intervals at 1 m/s^2).
   double min_excitation_mps2sq = 5.0;
