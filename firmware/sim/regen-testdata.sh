@@ -26,6 +26,11 @@ simulation_2|testdata/scenarios/simulation_2.json|--serial 91:x
 city_drive_frontal_crash|testdata/scenarios/city_drive_frontal_crash.json|
 side_impact|testdata/scenarios/side_impact.json|
 rollover|testdata/scenarios/rollover.json|--serial 27:x
+rear_impact_stopped|testdata/scenarios/rear_impact_stopped.json|
+oblique_impact|testdata/scenarios/oblique_impact.json|
+two_events|testdata/scenarios/two_events.json|
+bump_below_threshold|testdata/scenarios/bump_below_threshold.json|
+unusual_mounting|testdata/scenarios/unusual_mounting.json|
 TABLE
 }
 
