@@ -81,22 +81,32 @@ std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample
     iv.push_back({h / nd, C((fb.speed_mps - fa.speed_mps) / dt, lat / nd), i0, n});
   }
   ev.gps_intervals = iv.size();
+  // A constant horizontal offset b (calibration residual, mean grade) is fitted too:
+  // h_k = z a_k + b, solved by the centred regression z = sum (h - mean h) conj(a - mean a) / S.
+  C a_mean{0.0, 0.0};
+  for (const Interval& x : iv) a_mean += x.a;
+  if (!iv.empty()) a_mean /= static_cast<double>(iv.size());
   double excitation = 0.0;
-  for (const Interval& x : iv) excitation += std::norm(x.a);
+  for (const Interval& x : iv) excitation += std::norm(x.a - a_mean);
   ev.excitation_mps2sq = excitation;
-  if (iv.size() < 3 || excitation < p.min_excitation_mps2sq) return std::nullopt;
+  if (iv.size() < 4 || excitation < p.min_excitation_mps2sq) return std::nullopt;
   // Road grade adds g sin(pitch) along x; on a turn it would rotate the fit. Pitch is integrated
   // from the gyro about the current y axis, zero at every stop (the level-ground assumption of
   // "down"), and removed; two refinements converge.
   std::vector<double> grade(iv.size(), 0.0);
   C rot{1.0, 0.0};
-  double scale = 1.0;
+  C z{1.0, 0.0};
+  C b{0.0, 0.0};
   for (int pass = 0; pass < 3; ++pass) {
+    C h_mean{0.0, 0.0};
+    for (std::size_t k = 0; k < iv.size(); ++k) h_mean += iv[k].h - rot * grade[k];
+    h_mean /= static_cast<double>(iv.size());
     C c{0.0, 0.0};
-    for (std::size_t k = 0; k < iv.size(); ++k) c += (iv[k].h - rot * grade[k]) * std::conj(iv[k].a);
+    for (std::size_t k = 0; k < iv.size(); ++k) c += (iv[k].h - rot * grade[k] - h_mean) * std::conj(iv[k].a - a_mean);
     if (std::abs(c) == 0.0) return std::nullopt;
-    rot = c / std::abs(c);
-    scale = std::abs(c) / excitation;
+    z = c / excitation;
+    b = h_mean - z * a_mean;
+    rot = z / std::abs(z);
     const Eigen::Vector3d x = rot.real() * e1 + rot.imag() * e2;
     const Eigen::Vector3d y = down_mpu.cross(x);
     double pitch = 0.0;
@@ -116,13 +126,15 @@ std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample
       }
     }
   }
+  const double scale = std::abs(z);
   double r2 = 0.0;
-  for (std::size_t k = 0; k < iv.size(); ++k) r2 += std::norm(iv[k].h - rot * grade[k] - scale * rot * iv[k].a);
-  const double dof = 2.0 * static_cast<double>(iv.size()) - 2.0;
+  for (std::size_t k = 0; k < iv.size(); ++k) r2 += std::norm(iv[k].h - rot * grade[k] - z * iv[k].a - b);
+  const double dof = 2.0 * static_cast<double>(iv.size()) - 4.0;
   const double sigma_axis = std::sqrt(r2 / dof);  // per complex component
   ev.accel_scale = scale;
   ev.residual_rms_mps2 = sigma_axis;
-  // Phase error of the weighted LS: sigma / (scale sqrt(sum |a|^2)).
+  ev.horizontal_offset_mps2 = std::abs(b);
+  // Phase error of the LS: sigma / (scale sqrt(sum |a - mean a|^2)).
   const double sigma_phi = sigma_axis / (scale * std::sqrt(excitation));
   ForwardEstimate f;
   f.forward_mpu = (rot.real() * e1 + rot.imag() * e2).normalized();

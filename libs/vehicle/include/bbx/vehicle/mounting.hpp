@@ -50,8 +50,8 @@ struct MountingParams {
   /// GPS intervals holding a sample with |gyro| above this are skipped (deg/s, > 0; rollovers,
   /// spins).
   double exclude_rate_dps = 60.0;
-  /// Minimum excitation sum over intervals of |a_long + i a_lat|^2 ((m/s^2)^2, > 0) for a
-  /// forward estimate (about 5 intervals at 1 m/s^2).
+  /// Minimum excitation sum over intervals of |a - mean a|^2, a = a_long + i a_lat ((m/s^2)^2,
+  /// > 0) for a forward estimate (about 5 intervals at 1 m/s^2 from the mean).
   double min_excitation_mps2sq = 5.0;
   /// Assumed 1-sigma tilt of the road at the rest places (deg, >= 0): "down" at rest is the
   /// vehicle z axis only on level ground (road cross-slope is typically 1-2 %).
@@ -77,6 +77,9 @@ struct MountingEvidence {
   /// (1 expected; far from 1 means the forward fit is not trustworthy).
   double accel_scale = 0.0;
   double residual_rms_mps2 = 0.0;         ///< rms residual of the forward fit per axis
+  /// |b| of the constant horizontal offset fitted with the forward axis (calibration residual and
+  /// mean road grade, m/s^2).
+  double horizontal_offset_mps2 = 0.0;
 };
 
 enum class MountingMethod { estimated, identity, seed, user };
