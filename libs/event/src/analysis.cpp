@@ -60,6 +60,7 @@ std::vector<std::string> EventParams::validate() const {
   if (!(gravity_mps2 > 9.7 && gravity_mps2 < 9.9)) e.emplace_back("gravity_mps2 must be in (9.7, 9.9)");
   if (!(gravity_window_start_s < gravity_window_end_s && gravity_window_end_s < 0.0))
     e.emplace_back("gravity window must satisfy start < end < 0");
+  if (!(gravity_carry_s >= 0.0)) e.emplace_back("gravity_carry_s must be >= 0");
   if (!(pulse_model_margin >= 0.0)) e.emplace_back("pulse_model_margin must be >= 0");
   if (!(gps_stamp_delay_s >= 0.0 && gps_stamp_delay_s <= 1.0)) e.emplace_back("gps_stamp_delay_s must be in [0, 1]");
   if (!(gps_stamp_delay_sigma_s >= 0.0)) e.emplace_back("gps_stamp_delay_sigma_s must be >= 0");

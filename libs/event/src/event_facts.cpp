@@ -87,7 +87,9 @@ GravityRef event_facts(const BodySeries& s, const GpsTrack& gps, const Part563Ev
   // on by the gyro when that window overlaps the previous event.
   GravityRef ref;
   ref.k_ref = s.index(tz1 + p.gravity_window_end_s);
-  if (previous && tz1 + p.gravity_window_start_s < previous->event_end_s + 0.5) {
+  // (GPS at 1 Hz cannot follow a post-crash slide, so its dv/dt is no kinematic reference there;
+  // the gyro carries gravity over a few seconds with negligible drift.)
+  if (previous && tz1 - previous->event_end_s < p.gravity_carry_s) {
     ref.k_ref = previous->k_ref;
     ref.g_body = previous->g_body;
   } else {

@@ -47,6 +47,9 @@ struct EventParams {
   /// Gravity reference window before time zero [start, end] (s relative to time zero, < 0).
   double gravity_window_start_s = -1.0;
   double gravity_window_end_s = -0.1;
+  /// An event starting less than this after the previous event's end keeps that event's gravity
+  /// reference, carried by the gyro (s, >= 0).
+  double gravity_carry_s = 5.0;
   /// Upper bound of a clipped delta-V: the largest pulse-model fit times (1 + this) (>= 0).
   double pulse_model_margin = 0.10;
   double gps_stamp_delay_s = 0.125;      ///< GPS record stamp after its fix (s, 0..1)

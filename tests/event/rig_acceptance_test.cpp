@@ -1,0 +1,145 @@
+// Issue 11 acceptance on the rig dumps (the real firmware on the simulated board), against the
+// scenario truth: sim.json (crash pulses, mounting) and mpu_log.csv (scenario time of every latched
+// sample, which places the dump's t_s on the scenario clock). Tolerances, not exact values: the
+// checks hold for a +-8 g and a +-16 g recording (a clipped event is checked by its interval).
+#include <bbx/calib/calibration_file.hpp>
+#include <bbx/calib/imu_model.hpp>
+#include <bbx/event/analysis.hpp>
+#include <bbx/event/capture.hpp>
+#include <bbx/parse/dump.hpp>
+#include <bbx/vehicle/mounting.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Truth {
+  double t0_s;
+  double dv_kmh;
+  double pdof_deg;
+  std::string shape;
+  double duration_s;
+  double tz_s;  ///< Part 563 time zero of the true pulse (reference_time_zero)
+};
+
+/// Normalised cumulative pulse P(tau) (0..1) of the simulator's shapes (docs/scenarios.md).
+double cumulative(const std::string& shape, double T, double tau) {
+  const double pi = 3.14159265358979323846;
+  const double x = std::clamp(tau, 0.0, T);
+  if (shape == "haversine") return x / T - std::sin(2.0 * pi * x / T) / (2.0 * pi);
+  return 0.5 * (1.0 - std::cos(pi * x / T));  // half_sine
+}
+
+/// Independent reference: Part 563.5 time zero of the true (continuous, unfiltered) pulse, on a
+/// 0.1 ms grid: the first point of a 20 ms interval with a longitudinal delta-V over 0.8 km/h, or
+/// of a 5 ms interval with a lateral one; if neither occurs, the 20 ms rule on the resultant (the
+/// rule docs/bbx-event.md states).
+double reference_time_zero(const Truth& t) {
+  const double pi = 3.14159265358979323846;
+  const double dv = t.dv_kmh / 3.6, c = std::abs(std::cos(t.pdof_deg * pi / 180.0)),
+               s = std::abs(std::sin(t.pdof_deg * pi / 180.0)), thr = 0.8 / 3.6;
+  auto dp = [&](double tau, double w) { return cumulative(t.shape, t.duration_s, tau + w) - cumulative(t.shape, t.duration_s, tau); };
+  for (double tau = -0.03; tau < t.duration_s; tau += 1e-4)
+    if (dv * c * dp(tau, 0.020) > thr || dv * s * dp(tau, 0.005) > thr) return t.t0_s + tau;
+  for (double tau = -0.03; tau < t.duration_s; tau += 1e-4)
+    if (dv * dp(tau, 0.020) > thr) return t.t0_s + tau;
+  return t.t0_s;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Scenario time minus dump t_s: the latched tick whose raw accel/gyro match the first records.
+std::optional<double> clock_offset(const std::string& mpu_log, const bbx::parse::ParseResult& d) {
+  std::ifstream in(mpu_log);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::pair<double, std::array<int, 6>>> log;
+  while (std::getline(in, line)) {
+    double t = 0.0;
+    std::array<int, 9> v{};
+    if (std::sscanf(line.c_str(), "%lf,%d,%d,%d,%d,%d,%d,%d", &t, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6]) != 8)
+      continue;
+    log.push_back({t, {v[0], v[1], v[2], v[4], v[5], v[6]}});
+  }
+  const auto& s = d.imu.samples;
+  auto same = [&](std::size_t j, std::size_t i) {
+    for (std::size_t a = 0; a < 3; ++a)
+      if (log[j].second[a] != s[i].accel_raw.xyz[a] || log[j].second[3 + a] != s[i].gyro_raw.xyz[a]) return false;
+    return true;
+  };
+  for (std::size_t j = 0; j + 5 < log.size() && s.size() > 5; ++j)
+    if (same(j, 0) && same(j + 1, 1) && same(j + 2, 2) && same(j + 3, 3)) return log[j].first - s[0].t_s;
+  return std::nullopt;
+}
+
+class RigAcceptance : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RigAcceptance, AgainstScenarioTruth) {
+  const std::string dir = std::string(BBX_RIG_DIR) + "/" + GetParam();
+  const auto dump = bbx::parse::parse_dump_file(dir + "/dump.txt");
+  const auto calib = bbx::calib::read_calibration_text(slurp(BBX_EVENT_CALIB));
+  const auto samples = bbx::calib::apply_calibration(calib, dump.imu.samples);
+  const auto sim = nlohmann::json::parse(slurp(dir + "/sim.json"));
+  Eigen::Matrix3d truth_mount;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) truth_mount(i, k) = sim["scenario"]["body_from_mpu"][static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].get<double>();
+  std::vector<Truth> truth;
+  for (const auto& c : sim["crashes"])
+  {
+    truth.push_back({c["t0_s"].get<double>(), c["delta_v_kmh"].get<double>(), c["pdof_deg"].get<double>(),
+                     c["shape"].get<std::string>(), c["duration_s"].get<double>(), 0.0});
+    truth.back().tz_s = reference_time_zero(truth.back());
+  }
+  const auto offset = clock_offset(dir + "/mpu_log.csv", dump);
+  ASSERT_TRUE(offset.has_value()) << "dump not found in mpu_log.csv";
+
+  const auto m = bbx::vehicle::estimate_mounting(samples, dump.gps.records);
+  ASSERT_TRUE(m.valid) << (m.problems.empty() ? "" : m.problems.front());
+  const double mount_err = bbx::vehicle::rotation_angle_deg(m.body_from_mpu, truth_mount);
+  EXPECT_LT(mount_err, 1.0);
+  const auto a = bbx::event::analyze(samples, dump.gps.records, bbx::event::capture_info(dump, "test"), m);
+
+  std::size_t expected = 0;
+  for (const Truth& t : truth) expected += t.dv_kmh >= 8.0 ? 1 : 0;
+  ASSERT_EQ(a.events.size(), expected);
+  std::printf("| %s | mounting %.2f deg (1-sigma %.2f) |\n", GetParam(), mount_err, m.uncertainty_deg);
+  std::size_t n = 0;
+  for (const Truth& t : truth) {
+    if (t.dv_kmh < 8.0) continue;
+    const auto& e = a.events[n++];
+    const double tz_err_ms = (e.time_zero_s + *offset - t.tz_s) * 1000.0;
+    const double pdof_err = std::remainder(e.pdof_deg - t.pdof_deg, 360.0);
+    EXPECT_LE(std::abs(tz_err_ms), 10.0);
+    EXPECT_LE(std::abs(pdof_err), 5.0);
+    if (e.clip.clipped) {
+      EXPECT_LE(e.dv_resultant_bounds_kmh.lo, t.dv_kmh);
+      EXPECT_GE(e.dv_resultant_bounds_kmh.hi, t.dv_kmh);
+    } else {
+      EXPECT_LE(std::abs(e.dv_resultant_max_kmh - t.dv_kmh), 0.05 * t.dv_kmh);
+    }
+    std::printf("|   event %d | time zero %+.1f ms (pulse onset %+.0f ms) | PDOF %+.1f (truth %+.0f) | dV %.2f km/h (truth %.1f, %+.1f %%) | "
+                "clipped %s [%.1f, %.1f] width %.1f |\n", e.number, tz_err_ms, (t.tz_s - t.t0_s) * 1000.0, e.pdof_deg, t.pdof_deg,
+                e.dv_resultant_max_kmh, t.dv_kmh, 100.0 * (e.dv_resultant_max_kmh / t.dv_kmh - 1.0),
+                e.clip.clipped ? "yes" : "no", e.dv_resultant_bounds_kmh.lo, e.dv_resultant_bounds_kmh.hi,
+                e.dv_resultant_bounds_kmh.hi - e.dv_resultant_bounds_kmh.lo);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Crashes, RigAcceptance,
+                         ::testing::Values("city_drive_frontal_crash", "side_impact", "rollover", "rear_impact_stopped",
+                                           "oblique_impact", "two_events", "bump_below_threshold", "unusual_mounting"),
+                         [](const auto& i) { return std::string(i.param); });
+
+}  // namespace
