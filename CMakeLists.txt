@@ -32,6 +32,7 @@ if(BBX_SANITIZE)
 endif()
 
 # Libraries (data flows one way: parse -> calib / fusion; sim feeds tests and the rig).
+add_subdirectory(libs/imu)
 add_subdirectory(libs/parse)
 add_subdirectory(libs/sim)
 add_subdirectory(libs/calib)

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+add_subdirectory(imu)
 add_subdirectory(parse)
 add_subdirectory(sim)
 add_subdirectory(calib)

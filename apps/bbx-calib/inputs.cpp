@@ -51,16 +51,16 @@ std::vector<Eigen::Vector3d> pick(const Input& in, std::uint32_t bad, F f) {
 }  // namespace
 
 std::vector<Eigen::Vector3d> accel_of(const Input& in) {
-  return pick(in, parse::flag_accel_saturated | parse::flag_gyro_saturated,
-              [](const parse::ImuSample& s) { return s.accel_mps2; });
+  return pick(in, imu::flag_accel_saturated | imu::flag_gyro_saturated,
+              [](const imu::ImuSample& s) { return s.accel_mps2; });
 }
 std::vector<Eigen::Vector3d> gyro_of(const Input& in) {
-  return pick(in, parse::flag_accel_saturated | parse::flag_gyro_saturated,
-              [](const parse::ImuSample& s) { return s.gyro_rads; });
+  return pick(in, imu::flag_accel_saturated | imu::flag_gyro_saturated,
+              [](const imu::ImuSample& s) { return s.gyro_rads; });
 }
 std::vector<Eigen::Vector3d> mag_of(const Input& in) {
-  return pick(in, parse::flag_mag_overflow | parse::flag_mag_not_ready,
-              [](const parse::ImuSample& s) { return s.mag_uT; });
+  return pick(in, imu::flag_mag_overflow | imu::flag_mag_not_ready,
+              [](const imu::ImuSample& s) { return s.mag_uT; });
 }
 
 }  // namespace bbx::calib_app

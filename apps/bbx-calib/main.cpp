@@ -26,7 +26,8 @@
 #include <bbx/calib/matlab_files.hpp>
 #include <bbx/calib/self_test.hpp>
 #include <bbx/calib/static_detector.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <bbx/parse/sha256.hpp>
 #include <bbx/version.hpp>
 
@@ -56,7 +57,7 @@ struct Options {
   bool json = false;
   bool force = false;
   calib::CsvInputParams csv;
-  double gravity_mps2 = parse::standard_gravity_mps2;
+  double gravity_mps2 = imu::standard_gravity_mps2;
   double expected_field_uT = 0.0;  // 0: not given
   // import/export
   std::string acel_txt, giro_txt, mag_txt, out_dir;
@@ -297,10 +298,10 @@ int run_factory(const Options& o) {
   bool gates_ok = true;
   if (f.averages) {
     // CF_GX..GZ: mean of CF_QTD static samples (thesis 3.4.2 item 3: usable for the gyro bias).
-    const auto lsb = parse::gyro_lsb_per_dps(f.averages->gyro_fs_code);
+    const auto lsb = imu::gyro_lsb_per_dps(f.averages->gyro_fs_code);
     if (lsb) {
       c.gyro.calibrated = true;
-      c.gyro.bias_rads = f.averages->gyro_raw / *lsb * parse::rad_per_deg;
+      c.gyro.bias_rads = f.averages->gyro_raw / *lsb * imu::rad_per_deg;
       c.gyro.report.method = "factory_mean";
       c.gyro.report.model = "bias";
       c.gyro.report.notes.emplace_back("mean of the factory record's static samples (CF_GX..CF_GZ)");
@@ -397,7 +398,7 @@ int run_check(const Options& o) {
     const auto det = calib::detect_static_intervals(g, a);
     double worst = 0.0;
     for (const auto& iv : det.intervals) {
-      worst = std::max(worst, (iv.gyro_mean_rads - c.gyro.bias_rads).cwiseAbs().maxCoeff() / parse::rad_per_deg);
+      worst = std::max(worst, (iv.gyro_mean_rads - c.gyro.bias_rads).cwiseAbs().maxCoeff() / imu::rad_per_deg);
     }
     j["gyro"] = {{"static_intervals", det.intervals.size()}, {"static_rate_max_abs_dps", worst}};
     text += fmt::format("  gyro: {} static intervals, corrected rate max {:.4f} dps\n",

@@ -31,7 +31,7 @@ void split(std::string_view line, std::vector<std::string_view>& fields) {
 
 }  // namespace
 
-std::vector<parse::ImuSample> read_imu_csv(std::string_view text, bool need_mag) {
+std::vector<imu::ImuSample> read_imu_csv(std::string_view text, bool need_mag) {
   std::size_t pos = 0;
   std::size_t line_no = 0;
   std::string_view header;
@@ -70,7 +70,7 @@ std::vector<parse::ImuSample> read_imu_csv(std::string_view text, bool need_mag)
     if (col[i] != SIZE_MAX) role[col[i]] = static_cast<int>(i);
   if (index_col) role[*index_col] = 10;
 
-  std::vector<parse::ImuSample> samples;
+  std::vector<imu::ImuSample> samples;
   samples.reserve(text.size() / 64);
   std::array<double, 10> v{};
   // One pass per line, no splitting: numbers are parsed in place and must end at the field's
@@ -81,7 +81,7 @@ std::vector<parse::ImuSample> read_imu_csv(std::string_view text, bool need_mag)
     if (line.empty() || line.front() == '#') continue;
     const char* p = line.data();
     const char* const end = line.data() + line.size();
-    parse::ImuSample s;
+    imu::ImuSample s;
     s.line = line_no;
     s.index = static_cast<std::uint32_t>(samples.size());
     for (std::size_t c = 0; c < names.size(); ++c) {

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 
 namespace bbx::fuse_app {
 
@@ -16,6 +16,6 @@ struct CsvInputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-[[nodiscard]] std::vector<parse::ImuSample> read_imu_csv(std::string_view text, bool need_mag);
+[[nodiscard]] std::vector<imu::ImuSample> read_imu_csv(std::string_view text, bool need_mag);
 
 }  // namespace bbx::fuse_app

@@ -23,7 +23,8 @@
 #include <bbx/fusion/fuse.hpp>
 #include <bbx/fusion/orientation_csv.hpp>
 #include <bbx/parse/dump.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <bbx/parse/sha256.hpp>
 #include <bbx/version.hpp>
 
@@ -118,12 +119,12 @@ std::optional<Eigen::Vector3d> poweron_gyro_bias_rads(const bbx::parse::ParseRes
     why_not = "cal_gyro_fs_code or cal_mean_g[xyz]_raw missing in section l";
     return std::nullopt;
   }
-  const auto lsb_per_dps = bbx::parse::gyro_lsb_per_dps(static_cast<int>(*code));
+  const auto lsb_per_dps = bbx::imu::gyro_lsb_per_dps(static_cast<int>(*code));
   if (!lsb_per_dps) {
     why_not = fmt::format("cal_gyro_fs_code = {} is not 0..3", *code);
     return std::nullopt;
   }
-  const double k = bbx::parse::rad_per_deg / *lsb_per_dps;
+  const double k = bbx::imu::rad_per_deg / *lsb_per_dps;
   return Eigen::Vector3d(static_cast<double>(*gx) * k, static_cast<double>(*gy) * k,
                          static_cast<double>(*gz) * k);
 }
@@ -222,7 +223,7 @@ int main(int argc, char** argv) {
   auto input_sha256 = std::async(std::launch::async, [input] { return bbx::parse::sha256_hex(input); });
   const bool is_dump =
       opt.input_format == "dump" || (opt.input_format == "auto" && looks_like_dump(input));
-  std::vector<bbx::parse::ImuSample> samples;
+  std::vector<bbx::imu::ImuSample> samples;
   std::optional<bbx::parse::ParseResult> dump;
   nlohmann::json input_meta;
   if (is_dump) {

@@ -59,7 +59,7 @@ BENCHMARK(BM_MadgwickMargUpdate);
 // The whole library path per sample (alignment, update, Euler, output vector) on 100k samples.
 void BM_FuseMarg100k(benchmark::State& state) {
   const Inputs& in = inputs();
-  std::vector<bbx::parse::ImuSample> samples(100000);
+  std::vector<bbx::imu::ImuSample> samples(100000);
   for (std::size_t k = 0; k < samples.size(); ++k) {
     samples[k].index = static_cast<std::uint32_t>(k);
     samples[k].t_s = static_cast<double>(k) * 0.01;

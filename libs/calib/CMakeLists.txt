@@ -23,7 +23,7 @@ add_library(bbx_calib
 add_library(bbx::calib ALIAS bbx_calib)
 target_include_directories(bbx_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bbx_calib
-  PUBLIC bbx::parse Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC bbx::imu bbx::parse Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE Ceres::ceres fmt::fmt)
 target_compile_features(bbx_calib PUBLIC cxx_std_20)
 bbx_target_warnings(bbx_calib)

@@ -17,6 +17,6 @@ target_include_directories(bbx_parse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(bbx_parse PUBLIC cxx_std_20)
 target_link_libraries(bbx_parse
-  PUBLIC Eigen3::Eigen  # imported target: its headers are SYSTEM includes
+  PUBLIC bbx::imu Eigen3::Eigen  # imported target: its headers are SYSTEM includes
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto bbx::version)
 bbx_target_warnings(bbx_parse)

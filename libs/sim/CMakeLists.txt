@@ -20,6 +20,6 @@ target_include_directories(bbx_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(bbx_sim PUBLIC cxx_std_20)
 target_link_libraries(bbx_sim
-  PUBLIC bbx::parse Eigen3::Eigen
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+  PUBLIC bbx::imu Eigen3::Eigen
+  PRIVATE bbx::parse fmt::fmt nlohmann_json::nlohmann_json)
 bbx_target_warnings(bbx_sim)

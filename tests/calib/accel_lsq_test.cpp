@@ -9,7 +9,7 @@
 namespace bbx::calib {
 namespace {
 
-constexpr double g0 = parse::standard_gravity_mps2;
+constexpr double g0 = imu::standard_gravity_mps2;
 
 // Raw readings of a sensor with correction (offset, matrix): raw = matrix^-1 (g u) + offset.
 std::vector<Eigen::Vector3d> poses(int n, const Eigen::Vector3d& offset, const Eigen::Matrix3d& M) {

@@ -85,13 +85,13 @@ TEST(CalibrationFile, ErrorsNameTheField) {
 
 TEST(ImuModelApply, CorrectionModelsOfTheContract) {
   const Calibration c = example();
-  parse::ImuSample s;
+  imu::ImuSample s;
   s.accel_mps2 = Eigen::Vector3d(1.0, 2.0, 9.0);
   s.gyro_rads = Eigen::Vector3d(0.1, 0.2, 0.3);
   s.mag_uT = Eigen::Vector3d(20.0, -5.0, 7.0);
   s.accel_raw.xyz = {1, 2, 3};
   s.index = 42;
-  const parse::ImuSample o = ImuModel(c).apply(s);
+  const imu::ImuSample o = ImuModel(c).apply(s);
   EXPECT_EQ(o.accel_mps2, c.accel.matrix * (s.accel_mps2 - c.accel.offset_mps2));
   EXPECT_EQ(o.gyro_rads, s.gyro_rads - c.gyro.bias_rads);
   EXPECT_EQ(o.mag_uT, c.mag.soft_iron * (s.mag_uT - c.mag.hard_iron_uT));

@@ -3,7 +3,8 @@
 
 #include <bbx/calib/dump_inputs.hpp>
 #include <bbx/parse/dump.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 namespace {
@@ -15,13 +16,13 @@ TEST(DumpInputs, FactoryAndPowerOnRecordsOfTheFullTestDump) {
   EXPECT_TRUE(f.missing.empty());
   EXPECT_EQ(f.accel_fs_code, 0);
   ASSERT_TRUE(f.six_point_mps2);
-  const double k = parse::standard_gravity_mps2 / 16384.0;
+  const double k = imu::standard_gravity_mps2 / 16384.0;
   EXPECT_DOUBLE_EQ(f.six_point_mps2->x_up.x(), 16563.0 * k);
   EXPECT_DOUBLE_EQ(f.six_point_mps2->z_down.z(), -14236.0 * k);
   EXPECT_FALSE(f.six_point_mps2->cross_axes_known);
   ASSERT_TRUE(f.mag_min_max_uT);
-  EXPECT_DOUBLE_EQ(f.mag_min_max_uT->min_uT.x(), -215.0 * parse::mag_asa_factor(179) * 0.15);
-  EXPECT_DOUBLE_EQ(f.mag_min_max_uT->max_uT.z(), 89.0 * parse::mag_asa_factor(167) * 0.15);
+  EXPECT_DOUBLE_EQ(f.mag_min_max_uT->min_uT.x(), -215.0 * imu::mag_asa_factor(179) * 0.15);
+  EXPECT_DOUBLE_EQ(f.mag_min_max_uT->max_uT.z(), 89.0 * imu::mag_asa_factor(167) * 0.15);
   ASSERT_TRUE(f.imu_self_test);
   EXPECT_EQ(f.imu_self_test->st_code[0], 170);
   EXPECT_DOUBLE_EQ(f.imu_self_test->on_mean_raw[5], 5105.0);

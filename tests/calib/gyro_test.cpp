@@ -1,16 +1,18 @@
 // Gyro bias (eq. 2.10) and static-interval detection on constructed signals.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include <bbx/calib/gyro_fit.hpp>
 #include <bbx/calib/static_detector.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 namespace {
 
-constexpr double dps = parse::rad_per_deg;
+constexpr double dps = imu::rad_per_deg;
 
 struct Capture {
   std::vector<Eigen::Vector3d> gyro;
@@ -25,11 +27,11 @@ Capture capture(std::size_t n, const Eigen::Vector3d& bias, double sigma_dps,
   Capture c;
   for (std::size_t i = 0; i < n; ++i) {
     Eigen::Vector3d w = bias + sigma_dps * dps * Eigen::Vector3d(n01(rng), n01(rng), n01(rng));
-    Eigen::Vector3d a(0.0, 0.0, parse::standard_gravity_mps2);
+    Eigen::Vector3d a(0.0, 0.0, imu::standard_gravity_mps2);
     a += 0.003 * Eigen::Vector3d(n01(rng), n01(rng), n01(rng));
     for (const auto& [b, e] : bursts) {
       if (i >= b && i < e) {
-        const double ph = static_cast<double>(i - b) / static_cast<double>(e - b) * parse::pi;
+        const double ph = static_cast<double>(i - b) / static_cast<double>(e - b) * std::numbers::pi;
         w.z() += 30.0 * dps * std::sin(ph);
         a.x() += 0.5 * std::sin(2.0 * ph);
       }

@@ -6,7 +6,8 @@
 #include <bbx/calib/cost_functions.hpp>
 #include <bbx/calib/mag_fit.hpp>
 #include <bbx/calib/mag_quality.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 #include "constructed.hpp"
 
@@ -99,7 +100,7 @@ TEST(MagQuality, CoverageOfFullSphereCapAndCircle) {
   EXPECT_NEAR(sphere_coverage(cap), 0.25, 1e-12);  // band edges fall on z = 0.5 exactly
   std::vector<Eigen::Vector3d> circle;
   for (int i = 0; i < 360; ++i) {
-    const double a = i * parse::rad_per_deg;
+    const double a = i * imu::rad_per_deg;
     circle.emplace_back(std::cos(a), std::sin(a), 0.0);
   }
   EXPECT_LT(planarity_ratio(circle), 1e-12);

@@ -5,12 +5,13 @@
 
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/calib/matlab_files.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 namespace {
 
-constexpr double g0 = parse::standard_gravity_mps2;
+constexpr double g0 = imu::standard_gravity_mps2;
 
 TEST(MatlabFiles, CalibAcelThesisValues) {
   // Eq. 4.2 written by the six-point script: offsets in counts, scale 1/16384 per count (+-2 g).
@@ -30,12 +31,12 @@ TEST(MatlabFiles, CalibAcelThesisValues) {
 TEST(MatlabFiles, CalibGiroUsesTheDatasheetSensitivity) {
   std::istringstream in("66.583000\n66.710000\n44.185000\n");
   const GyroCalibration c = import_calib_giro(in);
-  EXPECT_NEAR(c.bias_rads.x(), 66.583 / 131.0 * parse::rad_per_deg, 1e-15);
+  EXPECT_NEAR(c.bias_rads.x(), 66.583 / 131.0 * imu::rad_per_deg, 1e-15);
   EXPECT_EQ(export_calib_giro(c), "66.583000\n66.710000\n44.185000\n");
   MatlabScales s;
   s.gyro_fs_code = 3;  // the same counts read at +-2000 dps mean 8x the rate (131/16.4)
   std::istringstream in2("66.583000\n66.710000\n44.185000\n");
-  EXPECT_NEAR(import_calib_giro(in2, s).bias_rads.x(), 66.583 / 16.4 * parse::rad_per_deg, 1e-15);
+  EXPECT_NEAR(import_calib_giro(in2, s).bias_rads.x(), 66.583 / 16.4 * imu::rad_per_deg, 1e-15);
 }
 
 TEST(MatlabFiles, CalibMagIsColumnMajorAndAppliedToRowVectors) {

@@ -4,7 +4,8 @@
 #include <sstream>
 
 #include <bbx/calib/sample_csv.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 namespace {
@@ -21,10 +22,10 @@ TEST(SampleCsv, RawColumnsUseTheDatasheetScales) {
   const SampleTable t = read_sample_csv(in, p);
   ASSERT_EQ(t.samples.size(), 1u);
   const auto& s = t.samples[0];
-  EXPECT_DOUBLE_EQ(s.accel_mps2.x(), parse::standard_gravity_mps2);
-  EXPECT_DOUBLE_EQ(s.accel_mps2.z(), -parse::standard_gravity_mps2);
-  EXPECT_NEAR(s.gyro_rads.x(), 10.0 * parse::rad_per_deg, 1e-15);
-  EXPECT_NEAR(s.gyro_rads.z(), -20.0 * parse::rad_per_deg, 1e-15);
+  EXPECT_DOUBLE_EQ(s.accel_mps2.x(), imu::standard_gravity_mps2);
+  EXPECT_DOUBLE_EQ(s.accel_mps2.z(), -imu::standard_gravity_mps2);
+  EXPECT_NEAR(s.gyro_rads.x(), 10.0 * imu::rad_per_deg, 1e-15);
+  EXPECT_NEAR(s.gyro_rads.z(), -20.0 * imu::rad_per_deg, 1e-15);
   EXPECT_NEAR(s.mag_uT.z(), 300.0 * 1.25 * 0.15, 1e-12);
   EXPECT_EQ(s.accel_raw.xyz[0], 4096);
   EXPECT_TRUE(t.accel_from_raw && t.gyro_from_raw && t.mag_from_raw);

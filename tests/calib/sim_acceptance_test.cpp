@@ -6,13 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include <bbx/calib/accel_fit.hpp>
 #include <bbx/calib/gyro_fit.hpp>
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/calib/mag_fit.hpp>
 #include <bbx/calib/static_detector.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <bbx/sim/scenario_builders.hpp>
 #include <bbx/sim/simulate.hpp>
 
@@ -21,14 +23,14 @@
 namespace bbx::calib {
 namespace {
 
-constexpr double mg = parse::standard_gravity_mps2 / 1000.0;
-constexpr double dps = parse::rad_per_deg;
+constexpr double mg = imu::standard_gravity_mps2 / 1000.0;
+constexpr double dps = imu::rad_per_deg;
 constexpr std::uint64_t seed = 20261214;
 
 std::vector<Eigen::Vector3d> mag_points(const sim::SimResult& r) {
   std::vector<Eigen::Vector3d> out;
   for (const auto& s : r.samples) {
-    if ((s.flags & (parse::flag_mag_overflow | parse::flag_mag_not_ready)) == 0) out.push_back(s.mag_uT);
+    if ((s.flags & (imu::flag_mag_overflow | imu::flag_mag_not_ready)) == 0) out.push_back(s.mag_uT);
   }
   return out;
 }
@@ -91,11 +93,11 @@ TEST(Acceptance, CarLikeCaptureIsRefusedIn3DAndFittedIn2D) {
   double sx = 0.0, sy = 0.0;
   for (std::size_t i = 0; i < sr.samples.size(); ++i) {
     const auto& s = sr.samples[i];
-    if ((s.flags & (parse::flag_mag_overflow | parse::flag_mag_not_ready)) != 0) continue;
+    if ((s.flags & (imu::flag_mag_overflow | imu::flag_mag_not_ready)) != 0) continue;
     const Eigen::Vector3d c = h.soft_iron * (s.mag_uT - h.hard_iron_uT);
     const Eigen::Vector3d t = sr.truth[i].mag_in_mag_uT;
     const double diff = std::remainder(std::atan2(c.dot(e2), c.dot(e1)) - std::atan2(t.dot(e2), t.dot(e1)),
-                                       2.0 * parse::pi);
+                                       2.0 * std::numbers::pi);
     d.push_back(diff);
     sx += std::cos(diff);
     sy += std::sin(diff);
@@ -104,7 +106,7 @@ TEST(Acceptance, CarLikeCaptureIsRefusedIn3DAndFittedIn2D) {
   double worst = 0.0;
   double ss = 0.0;
   for (double x : d) {
-    const double e = std::abs(std::remainder(x - mean, 2.0 * parse::pi)) / dps;
+    const double e = std::abs(std::remainder(x - mean, 2.0 * std::numbers::pi)) / dps;
     worst = std::max(worst, e);
     ss += e * e;
   }

@@ -2,7 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <bbx/calib/accel_fit.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 namespace {
@@ -52,7 +53,7 @@ TEST(SixPoint, MatchesAppendixAScriptOnItsSampleOrder) {
 
 TEST(SixPoint, SiCalibrationMapsEachPoseToOneG) {
   SixPointReadings counts = thesis_like_counts();
-  const double k = parse::standard_gravity_mps2 / 16384.0;  // +-2 g
+  const double k = imu::standard_gravity_mps2 / 16384.0;  // +-2 g
   SixPointReadings si{counts.x_up * k, counts.x_down * k, counts.y_up * k,
                       counts.y_down * k, counts.z_up * k, counts.z_down * k};
   const AccelFitResult r = fit_accel_six_point(si);
@@ -64,13 +65,13 @@ TEST(SixPoint, SiCalibrationMapsEachPoseToOneG) {
   EXPECT_DOUBLE_EQ(r.matrix(0, 1), 0.0);
   // The vertical component of each pose is exactly +-1 g after correction.
   const Eigen::Vector3d up = r.matrix * (si.y_up - r.offset_mps2);
-  EXPECT_NEAR(up.y(), parse::standard_gravity_mps2, 1e-9);
+  EXPECT_NEAR(up.y(), imu::standard_gravity_mps2, 1e-9);
   EXPECT_TRUE(r.report.passed());
   EXPECT_GT(r.report.quality.at("norm_error_rms_before_mg"), 50.0);  // z: +138 mg and -124 mg
 }
 
 TEST(SixPoint, VerticalOnlyReadingsSkipTheTiltGate) {
-  const double k = parse::standard_gravity_mps2 / 16384.0;
+  const double k = imu::standard_gravity_mps2 / 16384.0;
   SixPointReadings r;  // as the #[f f]# record stores them: one axis per pose
   r.cross_axes_known = false;
   r.x_up.x() = 16563.0 * k;
@@ -98,7 +99,7 @@ TEST(SixPoint, SwappedPositionsFailTheOrderGate) {
 }
 
 TEST(SixPoint, PicksPosesFromStaticMeans) {
-  const double g = parse::standard_gravity_mps2;
+  const double g = imu::standard_gravity_mps2;
   std::vector<Eigen::Vector3d> poses{
       {0.1, 0.2, g},  {0.0, g, 0.3},  {-g, 0.1, 0.0}, {0.2, 0.1, -g},
       {g, 0.0, 0.1},  {0.3, -g, 0.1}, {0.5 * g, 0.5 * g, 0.7 * g}};

@@ -13,7 +13,7 @@
 
 namespace {
 
-std::vector<bbx::parse::ImuSample> moving_samples() {
+std::vector<bbx::imu::ImuSample> moving_samples() {
   // Static data with a superimposed rotation rate, so the state changes a lot between chunks.
   auto s = bbx::fusion::test::static_samples(
       bbx::fusion::quaternion_from_euler_zyx_deg({10, 20, 30}), 12.0, 100.0, 5);

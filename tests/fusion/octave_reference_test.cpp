@@ -19,11 +19,11 @@ using bbx::fusion::test::read_numeric_csv;
 
 const std::string ref_dir = BBX_TESTDATA_DIR "/ref";
 
-std::vector<bbx::parse::ImuSample> load_input() {
+std::vector<bbx::imu::ImuSample> load_input() {
   const NumericCsv in = read_numeric_csv(ref_dir + "/madgwick_input.csv");
-  std::vector<bbx::parse::ImuSample> samples;
+  std::vector<bbx::imu::ImuSample> samples;
   for (const auto& r : in.rows) {
-    bbx::parse::ImuSample s;
+    bbx::imu::ImuSample s;
     s.index = static_cast<std::uint32_t>(r[in.col("index")]);
     s.t_s = r[in.col("t_s")];
     s.accel_mps2 = {r[in.col("ax_mps2")], r[in.col("ay_mps2")], r[in.col("az_mps2")]};

@@ -13,7 +13,8 @@
 
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/fusion/fuse.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <bbx/sim/scenario_json.hpp>
 #include <bbx/sim/simulate.hpp>
 
@@ -34,7 +35,7 @@ struct Errors {
 
 struct Simulated {
   bbx::sim::SimResult sim;
-  std::vector<bbx::parse::ImuSample> calibrated;
+  std::vector<bbx::imu::ImuSample> calibrated;
   double declination_deg = 0.0;
 };
 

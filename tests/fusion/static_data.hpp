@@ -4,8 +4,9 @@
 #include <random>
 #include <vector>
 
-#include <bbx/parse/imu_sample.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/sample.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <Eigen/Geometry>
 
 namespace bbx::fusion::test {
@@ -19,16 +20,16 @@ struct StaticNoise {
 /// Earth field in nwu: 18 uT horizontal north, 14 uT down (dip about 38 deg).
 inline const Eigen::Vector3d field_in_nwu_uT{18.0, 0.0, -14.0};
 
-inline std::vector<parse::ImuSample> static_samples(const Eigen::Quaterniond& nwu_from_f,
+inline std::vector<imu::ImuSample> static_samples(const Eigen::Quaterniond& nwu_from_f,
                                                     double duration_s, double rate_hz,
                                                     unsigned seed, StaticNoise noise = {}) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   const Eigen::Matrix3d f_from_nwu = nwu_from_f.toRotationMatrix().transpose();
-  const Eigen::Vector3d f = f_from_nwu * Eigen::Vector3d(0, 0, parse::standard_gravity_mps2);
+  const Eigen::Vector3d f = f_from_nwu * Eigen::Vector3d(0, 0, imu::standard_gravity_mps2);
   const Eigen::Vector3d h = f_from_nwu * field_in_nwu_uT;
   const auto count = static_cast<std::size_t>(duration_s * rate_hz + 0.5);
-  std::vector<parse::ImuSample> out(count);
+  std::vector<imu::ImuSample> out(count);
   for (std::size_t k = 0; k < count; ++k) {
     auto& s = out[k];
     s.index = static_cast<std::uint32_t>(k);

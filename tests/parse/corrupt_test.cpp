@@ -110,7 +110,7 @@ TEST(Corrupt, UnknownSectionLinesCounted) {
 TEST(Corrupt, NoCheckSumLineFlagsSample) {
   const ParseResult r = parse_dump_file(bbx::parse::test::testdata("corrupt/no-checksum-line.txt"));
   ASSERT_EQ(r.imu.samples.size(), 4u);
-  EXPECT_EQ(r.imu.samples[1].flags, static_cast<std::uint32_t>(flag_no_checksum));
+  EXPECT_EQ(r.imu.samples[1].flags, static_cast<std::uint32_t>(bbx::imu::flag_no_checksum));
   EXPECT_EQ(r.imu.samples[0].flags, 0u);
 }
 
@@ -118,7 +118,7 @@ TEST(Corrupt, GapFlagAfterRejectedSample) {
   const ParseResult r = parse_dump_file(bbx::parse::test::testdata("corrupt/bad-checksum.txt"));
   ASSERT_EQ(r.imu.samples.size(), 3u);
   EXPECT_EQ(r.imu.samples[1].index, 2u);
-  EXPECT_TRUE(r.imu.samples[1].flags & flag_index_gap);
+  EXPECT_TRUE(r.imu.samples[1].flags & bbx::imu::flag_index_gap);
   EXPECT_NEAR(r.imu.samples[1].t_s, 0.02, 1e-12);  // time from the address, not the line order
   EXPECT_EQ(r.imu.missing_samples, 1u);
 }

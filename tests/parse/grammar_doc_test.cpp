@@ -2,7 +2,7 @@
 // row (STYLE.md section 4: the grammar is data).
 #include <bbx/parse/diagnostic.hpp>
 #include <bbx/parse/grammar.hpp>
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 
 #include <map>
 #include <sstream>
@@ -125,9 +125,9 @@ TEST(GrammarDoc, EveryDefsHFieldHasAPlace) {
 
 TEST(GrammarDoc, SampleFlagsTable) {
   const auto rows = doc_table("flags", "/flags");
-  ASSERT_EQ(rows.size(), bbx::parse::sample_flags.size());
+  ASSERT_EQ(rows.size(), bbx::imu::sample_flags.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& f = bbx::parse::sample_flags[i];
+    const auto& f = bbx::imu::sample_flags[i];
     EXPECT_EQ(rows[i][0], std::to_string(i));
     EXPECT_EQ(rows[i][1], std::to_string(static_cast<unsigned>(f.flag)));
     EXPECT_EQ(static_cast<unsigned>(f.flag), 1u << i);

@@ -57,14 +57,14 @@ TEST_F(FullDump, UnrollsWrappedRingWithTriggerAtZero) {
   EXPECT_EQ(*imu.trigger_sample, 15u);
   EXPECT_EQ(imu.samples[15].index, 2u);
   EXPECT_EQ(imu.samples[15].t_s, 0.0);
-  EXPECT_TRUE(imu.samples[15].flags & flag_trigger);
+  EXPECT_TRUE(imu.samples[15].flags & bbx::imu::flag_trigger);
   EXPECT_NEAR(imu.samples[0].t_s, -0.15, 1e-12);
   EXPECT_NEAR(imu.samples[19].t_s, 0.04, 1e-12);
   EXPECT_EQ(imu.samples[0].line, 149u + 17u + 7u + 1u);  // slot 7's line in the file
 }
 
 TEST_F(FullDump, ConvertsTriggerSampleWithDatasheetScales) {
-  const ImuSample& s = r_->imu.samples[15];  // slot 2
+  const bbx::imu::ImuSample& s = r_->imu.samples[15];  // slot 2
   EXPECT_EQ(s.accel_raw.xyz[0], 20000);
   // +-8 g: 4096 LSB/g; 20000 / 4096 * 9.80665
   EXPECT_NEAR(s.accel_mps2.x(), 47.884033203125, 1e-9);
@@ -78,11 +78,12 @@ TEST_F(FullDump, ConvertsTriggerSampleWithDatasheetScales) {
 
 TEST_F(FullDump, SaturationAndOverflowFlags) {
   const auto& samples = r_->imu.samples;
-  const ImuSample& s3 = samples[16];  // slot 3: az 32767, gx -32768
+  const bbx::imu::ImuSample& s3 = samples[16];  // slot 3: az 32767, gx -32768
   EXPECT_EQ(s3.index, 3u);
-  EXPECT_EQ(s3.flags, static_cast<std::uint32_t>(flag_accel_saturated | flag_gyro_saturated));
-  const ImuSample& s4 = samples[17];  // slot 4: hx 32765 > 32760
-  EXPECT_EQ(s4.flags, static_cast<std::uint32_t>(flag_mag_overflow));
+  EXPECT_EQ(s3.flags, static_cast<std::uint32_t>(bbx::imu::flag_accel_saturated |
+                                                 bbx::imu::flag_gyro_saturated));
+  const bbx::imu::ImuSample& s4 = samples[17];  // slot 4: hx 32765 > 32760
+  EXPECT_EQ(s4.flags, static_cast<std::uint32_t>(bbx::imu::flag_mag_overflow));
   EXPECT_EQ(samples[0].flags, 0u);
 }
 
@@ -144,7 +145,7 @@ TEST(ParseDump, LegacyNoChecksumAcceptedButFlagged) {
   const ParseResult r = parse_dump_file(testdata("dump-legacy-nochecksum.txt"));
   EXPECT_EQ(r.error_count(), 0u);
   ASSERT_EQ(r.imu.samples.size(), 4u);
-  for (const auto& s : r.imu.samples) EXPECT_TRUE(s.flags & flag_no_checksum);
+  for (const auto& s : r.imu.samples) EXPECT_TRUE(s.flags & bbx::imu::flag_no_checksum);
   EXPECT_TRUE(bbx::parse::test::has_diag(r, DiagKind::no_count, 25));
   EXPECT_FALSE(r.imu.header.find("asa_x")->checksummed);
 }

@@ -83,7 +83,7 @@ TEST(DumpWriter, RoundTripRandomSamplesCrlfAndLegacy) {
       for (std::uint32_t s = 0; s < 50; ++s) {
         EXPECT_EQ(r.imu.samples[s].accel_raw.xyz[0], truth[s][0]);
         EXPECT_EQ(r.imu.samples[s].mag_raw.xyz[2], truth[s][8]);
-        EXPECT_EQ((r.imu.samples[s].flags & flag_no_checksum) != 0, !checksums);
+        EXPECT_EQ((r.imu.samples[s].flags & bbx::imu::flag_no_checksum) != 0, !checksums);
       }
     }
   }

@@ -7,7 +7,7 @@ add_executable(bbx_sim_tests
   nmea_test.cpp
   dump_test.cpp
 )
-target_link_libraries(bbx_sim_tests PRIVATE bbx::sim GTest::gtest_main fmt::fmt)
+target_link_libraries(bbx_sim_tests PRIVATE bbx::sim bbx::parse GTest::gtest_main fmt::fmt)
 target_compile_definitions(bbx_sim_tests PRIVATE
   BBX_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../testdata/scenarios")
 bbx_target_warnings(bbx_sim_tests)

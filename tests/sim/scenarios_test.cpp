@@ -238,7 +238,7 @@ TEST(Scenarios, RolloverIsOneFullRollAndSideImpactYaws) {
 TEST(Scenarios, CityDriveSaturatesAt8gAndStaticCaptureHas1000Samples) {
   const SimResult r = simulate(test::bundled("city_drive_frontal_crash"), 7);
   int saturated = 0;
-  for (const auto& smp : r.samples) saturated += (smp.flags & bbx::parse::flag_accel_saturated) ? 1 : 0;
+  for (const auto& smp : r.samples) saturated += (smp.flags & bbx::imu::flag_accel_saturated) ? 1 : 0;
   EXPECT_GT(saturated, 0);  // 23.6 g peak against +-8 g
   EXPECT_EQ(simulate(test::bundled("static_gyro_1000"), 3).samples.size(), 1000u);
 }

@@ -2,13 +2,15 @@
 // int16 saturation, ASA correction, AK8963 axis mapping, HOFL, DRDY/DOR, self-test responses.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <complex>
 #include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <bbx/sim/scenario_builders.hpp>
 #include <bbx/sim/simulate.hpp>
 #include <bbx/sim/simulation.hpp>
@@ -127,7 +129,7 @@ TEST(SensorModel, Int16SaturationIsExact) {
     const SimResult r = simulate(s, 1);
     const auto& mid = r.samples[100];
     EXPECT_EQ(mid.gyro_raw.xyz[2], sign > 0 ? -32768 : 32767);
-    EXPECT_TRUE(mid.flags & bbx::parse::flag_gyro_saturated);
+    EXPECT_TRUE(mid.flags & bbx::imu::flag_gyro_saturated);
   }
   // Accel: 20 g frontal and rear pulses at +-16 g full scale (MPU x = -body x).
   for (const char* dir : {"frontal", "rear"}) {
@@ -162,7 +164,7 @@ TEST(SensorModel, AsaCorrectionIsExact) {
   const SimResult r = simulate(s, 1);
   const TruthState& t = r.truth[50];
   const auto& smp = r.samples[50];
-  ASSERT_FALSE(smp.flags & bbx::parse::flag_mag_not_ready);
+  ASSERT_FALSE(smp.flags & bbx::imu::flag_mag_not_ready);
   for (int i = 0; i < 3; ++i) {
     const double asa = s.errors.mag.asa[static_cast<std::size_t>(i)];
     const double factor = (asa - 128.0) * 0.5 / 128.0 + 1.0;  // eq. 2.9, typed independently
@@ -195,7 +197,7 @@ TEST(SensorModel, HoflSetBeyondMeasurementRangeAnd14BitScale) {
   const auto& smp = r.samples[50];
   EXPECT_EQ(smp.mag_raw.xyz[0], 32760);  // clamped to the datasheet's data range
   EXPECT_TRUE(r.registers[50].mag.st2() & 0x08);
-  EXPECT_TRUE(smp.flags & bbx::parse::flag_mag_overflow);
+  EXPECT_TRUE(smp.flags & bbx::imu::flag_mag_overflow);
 
   Scenario s14 = level_static(1.0);
   s14.sensor.mag_output_bits = 14;
@@ -301,7 +303,7 @@ TEST(SensorModel, Ak8963SelfTestFieldHealthyAndFailing) {
     EXPECT_TRUE(o.drdy);
     Eigen::Vector3d adj;
     for (std::size_t i = 0; i < 3; ++i) {
-      adj(static_cast<Eigen::Index>(i)) = o.h_raw[i] * bbx::parse::mag_asa_factor(s.errors.mag.asa[i]);
+      adj(static_cast<Eigen::Index>(i)) = o.h_raw[i] * bbx::imu::mag_asa_factor(s.errors.mag.asa[i]);
     }
     return adj;
   };

@@ -16,7 +16,7 @@ namespace bbx::calib {
 
 namespace {
 
-constexpr double mg_per_mps2 = 1000.0 / parse::standard_gravity_mps2;
+constexpr double mg_per_mps2 = 1000.0 / imu::standard_gravity_mps2;
 
 ceres::Solver::Options lm_options() {
   ceres::Solver::Options o;

@@ -8,8 +8,8 @@
 namespace bbx::calib {
 
 namespace {
-constexpr double mg_per_mps2 = 1000.0 / parse::standard_gravity_mps2;
-constexpr double deg_per_rad = 1.0 / parse::rad_per_deg;
+constexpr double mg_per_mps2 = 1000.0 / imu::standard_gravity_mps2;
+constexpr double deg_per_rad = 1.0 / imu::rad_per_deg;
 }  // namespace
 
 std::vector<std::string> AccelFitParams::validate() const {
@@ -128,7 +128,7 @@ AccelFitResult fit_accel_six_point(const SixPointReadings& readings_mps2,
 
 std::optional<SixPointReadings> six_point_from_poses(
     std::span<const Eigen::Vector3d> pose_means_mps2) {
-  const double min_cos = std::cos(25.0 * parse::rad_per_deg);
+  const double min_cos = std::cos(25.0 * imu::rad_per_deg);
   std::array<std::optional<Eigen::Vector3d>, 6> best;
   std::array<double, 6> best_cos{};
   for (const Eigen::Vector3d& p : pose_means_mps2) {
@@ -153,7 +153,7 @@ std::optional<SixPointReadings> six_point_from_poses(
 
 std::size_t count_distinct_poses(std::span<const Eigen::Vector3d> poses_mps2,
                                  double min_angle_deg) {
-  const double max_cos = std::cos(min_angle_deg * parse::rad_per_deg);
+  const double max_cos = std::cos(min_angle_deg * imu::rad_per_deg);
   std::vector<Eigen::Vector3d> centres;
   for (const Eigen::Vector3d& p : poses_mps2) {
     if (!(p.norm() > 0.0)) continue;

@@ -5,7 +5,8 @@
 
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -15,8 +16,8 @@ struct Si {
   Eigen::Vector3d gyro_dps;
 };
 Si to_si(const StaticAverages& a) {
-  const auto lg = parse::accel_lsb_per_g(a.accel_fs_code);
-  const auto ld = parse::gyro_lsb_per_dps(a.gyro_fs_code);
+  const auto lg = imu::accel_lsb_per_g(a.accel_fs_code);
+  const auto ld = imu::gyro_lsb_per_dps(a.gyro_fs_code);
   if (!lg || !ld) throw std::invalid_argument("drift check: bad full-scale code");
   return {a.accel_raw / *lg, a.gyro_raw / *ld};
 }
@@ -31,7 +32,7 @@ DriftResult check_drift(const StaticAverages& factory, const StaticAverages& pow
   r.accel_change_mg = (o.accel_g - f.accel_g) * 1000.0;
   r.accel_norm_change_mg = (o.accel_g.norm() - f.accel_g.norm()) * 1000.0;
   const double c = f.accel_g.normalized().dot(o.accel_g.normalized());
-  r.pose_angle_deg = std::acos(std::clamp(c, -1.0, 1.0)) / parse::rad_per_deg;
+  r.pose_angle_deg = std::acos(std::clamp(c, -1.0, 1.0)) / imu::rad_per_deg;
   const char* axes[] = {"gx", "gy", "gz"};
   for (int k = 0; k < 3; ++k) {
     if (std::abs(r.gyro_change_dps[k]) > p.max_gyro_change_dps) {

@@ -1,6 +1,7 @@
 #include <bbx/calib/dump_inputs.hpp>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -70,9 +71,9 @@ FactoryInputs factory_inputs(const parse::NamedRecord& f) {
   const auto six = r.all<6>({"six_x_up_raw", "six_x_down_raw", "six_y_up_raw", "six_y_down_raw",
                              "six_z_up_raw", "six_z_down_raw"});
   if (six && fs) {
-    const auto lsb = parse::accel_lsb_per_g(in.accel_fs_code);
+    const auto lsb = imu::accel_lsb_per_g(in.accel_fs_code);
     if (lsb) {
-      const double k = parse::standard_gravity_mps2 / *lsb;
+      const double k = imu::standard_gravity_mps2 / *lsb;
       SixPointReadings s;
       s.cross_axes_known = false;
       s.x_up.x() = (*six)[0] * k;
@@ -90,7 +91,7 @@ FactoryInputs factory_inputs(const parse::NamedRecord& f) {
     MinMax m;
     for (int k = 0; k < 3; ++k) {
       const auto ku = static_cast<std::size_t>(k);
-      const double scale = parse::mag_asa_factor(in.asa[ku]) * *parse::mag_uT_per_lsb(16);
+      const double scale = imu::mag_asa_factor(in.asa[ku]) * *imu::mag_uT_per_lsb(16);
       m.min_uT[k] = (*mm)[2 * ku] * scale;
       m.max_uT[k] = (*mm)[2 * ku + 1] * scale;
     }

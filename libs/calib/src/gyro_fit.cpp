@@ -3,7 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -19,7 +20,7 @@ std::vector<std::string> GyroBiasParams::validate() const {
 
 namespace {
 
-constexpr double deg_per_rad = 1.0 / parse::rad_per_deg;
+constexpr double deg_per_rad = 1.0 / imu::rad_per_deg;
 
 void check_inputs(std::span<const Eigen::Vector3d> gyro, std::span<const Eigen::Vector3d> accel,
                   const GyroBiasParams& params) {

@@ -21,18 +21,18 @@ Eigen::Vector3d ImuModel::mag_uT(const Eigen::Vector3d& raw_uT) const {
   return mag_soft_iron_ * (raw_uT - mag_hard_iron_uT_);
 }
 
-parse::ImuSample ImuModel::apply(const parse::ImuSample& s) const {
-  parse::ImuSample out = s;
+imu::ImuSample ImuModel::apply(const imu::ImuSample& s) const {
+  imu::ImuSample out = s;
   out.accel_mps2 = accel_mps2(s.accel_mps2);
   out.gyro_rads = gyro_rads(s.gyro_rads);
   out.mag_uT = mag_uT(s.mag_uT);
   return out;
 }
 
-std::vector<parse::ImuSample> apply_calibration(const Calibration& c,
-                                                std::span<const parse::ImuSample> samples) {
+std::vector<imu::ImuSample> apply_calibration(const Calibration& c,
+                                                std::span<const imu::ImuSample> samples) {
   const ImuModel model(c);
-  std::vector<parse::ImuSample> out;
+  std::vector<imu::ImuSample> out;
   out.reserve(samples.size());
   for (const auto& s : samples) out.push_back(model.apply(s));
   return out;

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -22,7 +24,7 @@ double coverage_of(std::size_t n, F vec, int bands, int sectors) {
     const Eigen::Vector3d d = v / len;
     const int b = std::clamp(static_cast<int>(std::floor((d.z() + 1.0) * 0.5 * bands)), 0, bands - 1);
     const double phi = std::atan2(d.y(), d.x());  // (-pi, pi]
-    const int s = std::clamp(static_cast<int>(std::floor((phi + parse::pi) / (2.0 * parse::pi) * sectors)),
+    const int s = std::clamp(static_cast<int>(std::floor((phi + std::numbers::pi) / (2.0 * std::numbers::pi) * sectors)),
                              0, sectors - 1);
     hit[static_cast<std::size_t>(b * sectors + s)] = true;
   }
@@ -79,7 +81,7 @@ double heading_coverage(std::span<const Eigen::Vector2d> vectors, int bins) {
   for (const auto& v : vectors) {
     if (!(v.norm() > 0.0)) continue;
     const double phi = std::atan2(v.y(), v.x());
-    const int s = std::clamp(static_cast<int>(std::floor((phi + parse::pi) / (2.0 * parse::pi) * bins)),
+    const int s = std::clamp(static_cast<int>(std::floor((phi + std::numbers::pi) / (2.0 * std::numbers::pi) * bins)),
                              0, bins - 1);
     hit[static_cast<std::size_t>(s)] = true;
   }

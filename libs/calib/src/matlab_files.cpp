@@ -6,7 +6,8 @@
 
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -42,17 +43,17 @@ std::vector<double> read_numbers(std::istream& in, const std::string& file, std:
 }
 
 double accel_lsb(const MatlabScales& s) {
-  const auto l = parse::accel_lsb_per_g(s.accel_fs_code);
+  const auto l = imu::accel_lsb_per_g(s.accel_fs_code);
   if (!l) throw std::invalid_argument("bad accel full-scale code");
   return *l;
 }
 double gyro_lsb(const MatlabScales& s) {
-  const auto l = parse::gyro_lsb_per_dps(s.gyro_fs_code);
+  const auto l = imu::gyro_lsb_per_dps(s.gyro_fs_code);
   if (!l) throw std::invalid_argument("bad gyro full-scale code");
   return *l;
 }
 double mag_lsb_uT(const MatlabScales& s) {
-  const auto l = parse::mag_uT_per_lsb(s.mag_output_bits);
+  const auto l = imu::mag_uT_per_lsb(s.mag_output_bits);
   if (!l) throw std::invalid_argument("mag output bits must be 16 or 14");
   return *l;
 }
@@ -67,12 +68,12 @@ AccelCalibration import_calib_acel(std::istream& in, const MatlabScales& s) {
   // a_mps2_cal = (a_raw - off) * scale * g0 with a_raw = a_mps2 * lsb / g0
   //            = (scale * lsb) * (a_mps2 - off * g0 / lsb)
   c.offset_mps2 << v[0], v[1], v[2];
-  c.offset_mps2 *= parse::standard_gravity_mps2 / lsb;
+  c.offset_mps2 *= imu::standard_gravity_mps2 / lsb;
   c.matrix = Eigen::Vector3d(v[3] * lsb, v[4] * lsb, v[5] * lsb).asDiagonal();
   c.report.method = "import_matlab";
   c.report.model = "axis";
   c.report.notes.emplace_back(fmt::format("imported from calib_acel.txt at +-{:g} g",
-                                          *parse::accel_full_scale_g(s.accel_fs_code)));
+                                          *imu::accel_full_scale_g(s.accel_fs_code)));
   return c;
 }
 
@@ -82,7 +83,7 @@ GyroCalibration import_calib_giro(std::istream& in, const MatlabScales& s) {
   GyroCalibration c;
   c.calibrated = true;
   c.bias_rads << v[0], v[1], v[2];
-  c.bias_rads *= parse::rad_per_deg / lsb;
+  c.bias_rads *= imu::rad_per_deg / lsb;
   c.report.method = "import_matlab";
   c.report.model = "bias";
   c.report.notes.emplace_back(
@@ -119,7 +120,7 @@ std::string export_calib_acel(const AccelCalibration& c, const MatlabScales& s) 
     throw std::invalid_argument("calib_acel.txt cannot hold misalignment terms (matrix not diagonal)");
   }
   const double lsb = accel_lsb(s);
-  const Eigen::Vector3d off_raw = c.offset_mps2 * lsb / parse::standard_gravity_mps2;
+  const Eigen::Vector3d off_raw = c.offset_mps2 * lsb / imu::standard_gravity_mps2;
   std::string out;
   for (int i = 0; i < 3; ++i) out += fmt::format("{:f}\n", off_raw[i]);
   for (int i = 0; i < 3; ++i) out += fmt::format("{:f}\n", c.matrix(i, i) / lsb);
@@ -129,7 +130,7 @@ std::string export_calib_acel(const AccelCalibration& c, const MatlabScales& s) 
 std::string export_calib_giro(const GyroCalibration& c, const MatlabScales& s) {
   const double lsb = gyro_lsb(s);
   std::string out;
-  for (int i = 0; i < 3; ++i) out += fmt::format("{:f}\n", c.bias_rads[i] / parse::rad_per_deg * lsb);
+  for (int i = 0; i < 3; ++i) out += fmt::format("{:f}\n", c.bias_rads[i] / imu::rad_per_deg * lsb);
   return out;
 }
 

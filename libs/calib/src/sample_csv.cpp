@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/decode.hpp>
 
 namespace bbx::calib {
 
@@ -42,10 +42,13 @@ double to_double(const std::string& s, std::size_t line, const std::string& col)
 }  // namespace
 
 SampleTable read_sample_csv(std::istream& in, const CsvInputParams& params) {
-  const auto accel_lsb = parse::accel_lsb_per_g(params.accel_fs_code);
-  const auto gyro_lsb = parse::gyro_lsb_per_dps(params.gyro_fs_code);
-  const auto mag_k = parse::mag_uT_per_lsb(params.mag_output_bits);
-  if (!accel_lsb || !gyro_lsb || !mag_k) throw std::invalid_argument("CSV input: bad scale codes");
+  if (!imu::accel_lsb_per_g(params.accel_fs_code) || !imu::gyro_lsb_per_dps(params.gyro_fs_code) ||
+      !imu::mag_uT_per_lsb(params.mag_output_bits)) {
+    throw std::invalid_argument("CSV input: bad scale codes");
+  }
+  imu::ScaleCodes codes{params.accel_fs_code, params.gyro_fs_code, params.mag_output_bits, {}};
+  for (std::size_t k = 0; k < 3; ++k) codes.mag_asa[k] = params.mag_asa[k];
+  const imu::Scales scales = imu::scales_from_codes(codes);
 
   SampleTable t;
   std::string line;
@@ -75,7 +78,7 @@ SampleTable read_sample_csv(std::istream& in, const CsvInputParams& params) {
       return Eigen::Vector3d(*x, *y, *z);
     };
     auto raw_triple = [&](const std::optional<Eigen::Vector3d>& v, const std::string& name,
-                          parse::RawTriple& out) {
+                          imu::RawTriple& out) {
       if (!v) return;
       for (int k = 0; k < 3; ++k) {
         const double x = (*v)[k];
@@ -85,7 +88,7 @@ SampleTable read_sample_csv(std::istream& in, const CsvInputParams& params) {
         out.xyz[static_cast<std::size_t>(k)] = static_cast<std::int16_t>(x);
       }
     };
-    parse::ImuSample s;
+    imu::ImuSample s;
     s.line = line_no;
     if (const auto v = get("index")) s.index = static_cast<std::uint32_t>(*v);
     if (const auto v = get("t_s")) s.t_s = *v;
@@ -99,26 +102,31 @@ SampleTable read_sample_csv(std::istream& in, const CsvInputParams& params) {
     raw_triple(a_raw, "ax_raw", s.accel_raw);
     raw_triple(g_raw, "gx_raw", s.gyro_raw);
     raw_triple(m_raw, "mx_raw", s.mag_raw);
+    // Raw columns go through the one decoder (values and the flags they imply); SI columns win.
+    imu::ImuSample d = s;
+    d.flags = 0;
+    imu::decode(d, scales);
     if (a_si) {
       s.accel_mps2 = *a_si;
     } else if (a_raw) {
-      s.accel_mps2 = *a_raw / *accel_lsb * parse::standard_gravity_mps2;
+      s.accel_mps2 = d.accel_mps2;
       t.accel_from_raw = true;
     }
     if (g_si) {
       s.gyro_rads = *g_si;
     } else if (g_raw) {
-      s.gyro_rads = *g_raw / *gyro_lsb * parse::rad_per_deg;
+      s.gyro_rads = d.gyro_rads;
       t.gyro_from_raw = true;
     }
     if (m_si) {
       s.mag_uT = *m_si;
     } else if (m_raw) {
-      for (int k = 0; k < 3; ++k) {
-        s.mag_uT[k] = (*m_raw)[k] * parse::mag_asa_factor(params.mag_asa[static_cast<std::size_t>(k)]) * *mag_k;
-      }
+      s.mag_uT = d.mag_uT;
       t.mag_from_raw = true;
     }
+    if (a_raw) s.flags |= d.flags & imu::flag_accel_saturated;
+    if (g_raw) s.flags |= d.flags & imu::flag_gyro_saturated;
+    if (m_raw) s.flags |= d.flags & imu::flag_mag_overflow;
     t.has_accel = a_si || a_raw;
     t.has_gyro = g_si || g_raw;
     t.has_mag = m_si || m_raw;
@@ -128,7 +136,7 @@ SampleTable read_sample_csv(std::istream& in, const CsvInputParams& params) {
   return t;
 }
 
-std::string write_sample_csv(const std::vector<parse::ImuSample>& samples) {
+std::string write_sample_csv(const std::vector<imu::ImuSample>& samples) {
   std::string out =
       "index,t_s,ax_mps2,ay_mps2,az_mps2,gx_rads,gy_rads,gz_rads,mx_uT,my_uT,mz_uT,flags\n";
   for (const auto& s : samples) {

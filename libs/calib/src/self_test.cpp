@@ -6,7 +6,8 @@
 
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -31,8 +32,8 @@ double self_test_otp(std::uint8_t st_code, int fs_code) {
 
 ImuSelfTestResult evaluate_imu_self_test(const ImuSelfTestInput& in,
                                          const ImuSelfTestParams& p) {
-  const auto accel_lsb_g = parse::accel_lsb_per_g(in.accel_fs_code);
-  const auto gyro_lsb_dps = parse::gyro_lsb_per_dps(in.gyro_fs_code);
+  const auto accel_lsb_g = imu::accel_lsb_per_g(in.accel_fs_code);
+  const auto gyro_lsb_dps = imu::gyro_lsb_per_dps(in.gyro_fs_code);
   if (!accel_lsb_g || !gyro_lsb_dps) throw std::invalid_argument("self-test: bad full-scale code");
   ImuSelfTestResult r;
   bool all = true;

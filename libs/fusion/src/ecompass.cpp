@@ -6,7 +6,8 @@
 
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::fusion {
 
@@ -77,7 +78,7 @@ EcompassResult ecompass_init(std::span<const Eigen::Vector3d> accel_in_f,
     throw std::runtime_error("ecompass init: mean accel or mean mag over the window is zero");
   r.accel_mag_angle_deg =
       std::acos(std::clamp(r.mean_accel_in_f.dot(r.mean_mag_in_f) / (an * mn), -1.0, 1.0)) /
-      parse::rad_per_deg;
+      imu::rad_per_deg;
 
   if (r.max_gyro_rads > params.max_gyro_rads)
     throw std::runtime_error(fmt::format(

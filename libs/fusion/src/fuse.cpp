@@ -24,7 +24,7 @@ std::vector<std::string> FuseParams::validate() const {
   return reasons;
 }
 
-FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& params) {
+FusionResult fuse(std::span<const imu::ImuSample> samples, const FuseParams& params) {
   FusionResult result;
   result.samples.reserve(samples.size());
   auto streamed = fuse(samples, params, [&result](const OrientationSample& s) {
@@ -34,7 +34,7 @@ FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& p
   return streamed;
 }
 
-FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& params,
+FusionResult fuse(std::span<const imu::ImuSample> samples, const FuseParams& params,
                   const OrientationSink& sink) {
   if (const auto reasons = params.validate(); !reasons.empty()) {
     std::string text = "invalid fusion parameters:";

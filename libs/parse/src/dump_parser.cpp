@@ -1,7 +1,7 @@
 // The dump parser: one pass over the lines (docs/dump-format.md), a state machine over sections,
 // then ring unrolling and SI conversion per section. Never throws on content.
 #include <bbx/parse/dump.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/decode.hpp>
 #include <bbx/parse/sha256.hpp>
 
 #include <algorithm>
@@ -296,7 +296,7 @@ class Parser {
     // A sample line is at least ~24 bytes; most are ~60: reserve once for the common case.
     if (s == SectionId::m) {
       imu_.reserve((in_.size() - std::min(in_.size(), line_offset_)) / 48);
-      advise_huge_pages(imu_.data(), imu_.capacity() * sizeof(ImuSample));
+      advise_huge_pages(imu_.data(), imu_.capacity() * sizeof(imu::ImuSample));
     }
     seen_[sidx(s)] = true;
     seen_line_[sidx(s)] = no;
@@ -642,7 +642,7 @@ class Parser {
   }
 
   void push_imu(const std::array<std::int64_t, 11>& v, std::size_t no, bool checked) {
-    ImuSample& r = imu_.emplace_back();
+    imu::ImuSample& r = imu_.emplace_back();
     r.index = static_cast<std::uint32_t>(v[0]);
     r.sram_address = static_cast<std::uint32_t>(v[1]);
     for (std::size_t a = 0; a < 3; ++a) {
@@ -651,7 +651,7 @@ class Parser {
       r.mag_raw.xyz[a] = static_cast<std::int16_t>(v[8 + a]);
     }
     r.line = no;
-    r.flags = checked ? 0u : static_cast<std::uint32_t>(flag_no_checksum);
+    r.flags = checked ? 0u : static_cast<std::uint32_t>(imu::flag_no_checksum);
   }
 
   bool gps_record(std::string_view p, std::size_t no, bool checked) {
@@ -689,7 +689,7 @@ class Parser {
       r.text[k] = t == "-" ? std::string() : std::string(t);
     }
     r.line = no;
-    r.flags = checked ? 0u : static_cast<std::uint32_t>(flag_no_checksum);
+    r.flags = checked ? 0u : static_cast<std::uint32_t>(imu::flag_no_checksum);
     return true;
   }
 
@@ -748,33 +748,28 @@ class Parser {
     const auto bad = [&](const char* field, std::string msg) {
       diag(Severity::error, DiagKind::inconsistent_header, hl, "m", field, std::move(msg));
     };
-    std::optional<double> accel_lsb;
-    std::optional<double> gyro_lsb;
-    std::optional<double> mag_scale_uT;
-    std::optional<int> mag_max;
+    imu::ScaleCodes codes;
     if (const auto a = h.integer("accel_fs_code")) {
-      accel_lsb = accel_lsb_per_g(static_cast<int>(*a));
-      if (!accel_lsb) bad("accel_fs_code", fmt::format("accel_fs_code {} not in 0..3", *a));
+      if (!imu::accel_lsb_per_g(static_cast<int>(*a))) {
+        bad("accel_fs_code", fmt::format("accel_fs_code {} not in 0..3", *a));
+      }
+      codes.accel_fs_code = static_cast<int>(*a);
     }
     if (const auto gfs = h.integer("gyro_fs_code")) {
-      gyro_lsb = gyro_lsb_per_dps(static_cast<int>(*gfs));
-      if (!gyro_lsb) bad("gyro_fs_code", fmt::format("gyro_fs_code {} not in 0..3", *gfs));
+      if (!imu::gyro_lsb_per_dps(static_cast<int>(*gfs))) {
+        bad("gyro_fs_code", fmt::format("gyro_fs_code {} not in 0..3", *gfs));
+      }
+      codes.gyro_fs_code = static_cast<int>(*gfs);
     }
     if (const auto bits = h.integer("mag_bits")) {
-      const auto per = mag_uT_per_lsb(static_cast<int>(*bits));
-      mag_max = mag_max_abs_counts(static_cast<int>(*bits));
-      if (!per) {
+      if (!imu::mag_uT_per_lsb(static_cast<int>(*bits))) {
         bad("mag_bits", fmt::format("mag_bits {} is neither 14 nor 16", *bits));
-      } else {
-        mag_scale_uT = *per;
       }
+      codes.mag_output_bits = static_cast<int>(*bits);
     }
-    std::array<double, 3> asa{nan_value, nan_value, nan_value};
     const std::array<const char*, 3> asa_names{"asa_x", "asa_y", "asa_z"};
     for (std::size_t k = 0; k < 3; ++k) {
-      if (const auto a = h.integer(asa_names[k])) {
-        asa[k] = mag_asa_factor(static_cast<std::uint8_t>(*a));
-      }
+      if (const auto a = h.integer(asa_names[k])) codes.mag_asa[k] = static_cast<std::uint8_t>(*a);
     }
     if (const auto period = h.integer("sample_period_us")) {
       if (*period <= 0) {
@@ -821,32 +816,16 @@ class Parser {
     const std::int64_t tpos = trigger_pos.value_or(0);
     const auto period_us = h.integer("sample_period_us");
     const bool timed = pl.chronological && L.sample_period_s.has_value() && period_us;
-    // Per-axis factors raw -> SI; NaN propagates when a scale is unknown.
-    const double a_k = accel_lsb ? standard_gravity_mps2 / *accel_lsb : nan_value;
-    const double g_k = gyro_lsb ? rad_per_deg / *gyro_lsb : nan_value;
-    std::array<double, 3> h_k{};
-    for (std::size_t a = 0; a < 3; ++a) h_k[a] = mag_scale_uT ? asa[a] * *mag_scale_uT : nan_value;
-    const int mag_lim = mag_max.value_or(32768);
+    const imu::Scales scales = imu::scales_from_codes(codes);  // NaN where a code is unknown
     for (std::size_t k = 0; k < imu_.size(); ++k) {
-      ImuSample& s = imu_[k];
+      imu::ImuSample& s = imu_[k];
+      imu::decode(s, scales);  // format 1 records carry no ST1/ST2
       std::uint32_t flags = s.flags;
-      for (std::size_t a = 0; a < 3; ++a) {
-        const std::int16_t ar = s.accel_raw.xyz[a];
-        const std::int16_t gr = s.gyro_raw.xyz[a];
-        const std::int16_t hr = s.mag_raw.xyz[a];
-        const auto ai = static_cast<Eigen::Index>(a);
-        s.accel_mps2[ai] = ar * a_k;
-        s.gyro_rads[ai] = gr * g_k;
-        s.mag_uT[ai] = hr * h_k[a];
-        if (ar == -32768 || ar == 32767) flags |= flag_accel_saturated;
-        if (gr == -32768 || gr == 32767) flags |= flag_gyro_saturated;
-        if (std::abs(static_cast<int>(hr)) > mag_lim) flags |= flag_mag_overflow;
-      }
       if (timed) {
         // In double: exact for any realistic product, no int64 overflow for hostile headers.
         s.t_s = static_cast<double>(pl.pos[k] - tpos) * static_cast<double>(*period_us) / 1e6;
         if (trigger_pos && pl.pos[k] == *trigger_pos) {
-          flags |= flag_trigger;
+          flags |= imu::flag_trigger;
           L.trigger_sample = k;
         }
       } else {
@@ -971,7 +950,7 @@ class Parser {
   std::size_t gps_end_line_ = 0;
   std::optional<std::int64_t> imu_trigger_pos_;
   std::size_t line_offset_ = 0;
-  std::vector<ImuSample> imu_;
+  std::vector<imu::ImuSample> imu_;
   std::vector<GpsRecord> gps_;
 };
 

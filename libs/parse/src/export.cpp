@@ -115,7 +115,7 @@ void write_imu_csv(std::ostream& out, const ParseResult& r) {
   out << "index,t_s,ax_mps2,ay_mps2,az_mps2,gx_rads,gy_rads,gz_rads,mx_uT,my_uT,mz_uT,"
          "ax_raw,ay_raw,az_raw,gx_raw,gy_raw,gz_raw,mx_raw,my_raw,mz_raw,flags,sram_address,line\n";
   std::string line;
-  for (const ImuSample& s : r.imu.samples) {
+  for (const imu::ImuSample& s : r.imu.samples) {
     line.clear();
     auto it = std::back_inserter(line);
     fmt::format_to(it, "{},{:.6f}", s.index, s.t_s);
@@ -125,7 +125,7 @@ void write_imu_csv(std::ostream& out, const ParseResult& r) {
         put_g9(line, (*v)[a]);
       }
     }
-    for (const RawTriple* t : {&s.accel_raw, &s.gyro_raw, &s.mag_raw}) {
+    for (const imu::RawTriple* t : {&s.accel_raw, &s.gyro_raw, &s.mag_raw}) {
       for (const std::int16_t c : t->xyz) fmt::format_to(it, ",{}", c);
     }
     fmt::format_to(it, ",{},{},{}\n", s.flags, s.sram_address, s.line);
@@ -203,7 +203,7 @@ std::string report_json(const ParseResult& r, const ReportOptions& options) {
   imu["missing_samples"] = r.imu.missing_samples;
   imu["trigger_address"] = opt_json(r.imu.trigger_address);
   if (r.imu.trigger_sample) {
-    const ImuSample& t = r.imu.samples[*r.imu.trigger_sample];
+    const imu::ImuSample& t = r.imu.samples[*r.imu.trigger_sample];
     imu["trigger_sample"] = {{"row", *r.imu.trigger_sample}, {"index", t.index}, {"line", t.line}};
   } else {
     imu["trigger_sample"] = nullptr;

@@ -153,14 +153,14 @@ Placement place_records(std::vector<T>& recs, const std::optional<RingGeometry>&
       diag(Severity::error, DiagKind::duplicate_sample, recs[i].line, "index",
            fmt::format("second record for slot {} (address {}); first at line {}: rejected",
                        recs[i].index, recs[i].sram_address, recs[kept - 1].line));
-      recs[kept - 1].flags |= flag_index_duplicate;
+      recs[kept - 1].flags |= imu::flag_index_duplicate;
       ++out.rejected;
       continue;
     }
     if (usable) {
       const std::int64_t expected_next = kept > 0 ? key[kept - 1] + 1 : 0;
       if (key[i] > expected_next) {
-        recs[i].flags |= flag_index_gap;
+        recs[i].flags |= imu::flag_index_gap;
         runs.push_back({expected_next, key[i] - 1});
       }
     }

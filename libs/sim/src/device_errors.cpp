@@ -1,15 +1,16 @@
 #include <bbx/sim/device_errors.hpp>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::sim {
 
-using bbx::parse::rad_per_deg;
-using bbx::parse::standard_gravity_mps2;
+using bbx::imu::rad_per_deg;
+using bbx::imu::standard_gravity_mps2;
 
 Eigen::Vector3d GyroErrors::default_bias_rads() {
   // Thesis eq. 4.1: mean of 1000 static samples at +-250 dps (131 LSB/dps).
-  return Eigen::Vector3d(66.583, 66.710, 44.185) / *bbx::parse::gyro_lsb_per_dps(0) * rad_per_deg;
+  return Eigen::Vector3d(66.583, 66.710, 44.185) / *bbx::imu::gyro_lsb_per_dps(0) * rad_per_deg;
 }
 
 Eigen::Matrix3d GyroErrors::default_scale_misalignment() {
@@ -22,7 +23,7 @@ Eigen::Matrix3d GyroErrors::default_scale_misalignment() {
 
 Eigen::Vector3d AccelErrors::default_offset_mps2() {
   // Thesis eq. 4.3 (least squares), counts at +-2 g (16384 LSB/g).
-  return Eigen::Vector3d(178.883319, 313.812427, 2184.195236) / *bbx::parse::accel_lsb_per_g(0) *
+  return Eigen::Vector3d(178.883319, 313.812427, 2184.195236) / *bbx::imu::accel_lsb_per_g(0) *
          standard_gravity_mps2;
 }
 
@@ -36,7 +37,7 @@ Eigen::Matrix3d AccelErrors::default_scale_misalignment() {
 
 Eigen::Vector3d MagErrors::default_hard_iron_uT() {
   // Thesis eq. 4.4, counts of 0.15 uT (16-bit output).
-  return Eigen::Vector3d(97.1367187, 114.296875, -255.820312) * *bbx::parse::mag_uT_per_lsb(16);
+  return Eigen::Vector3d(97.1367187, 114.296875, -255.820312) * *bbx::imu::mag_uT_per_lsb(16);
 }
 
 Eigen::Matrix3d MagErrors::default_soft_iron() {

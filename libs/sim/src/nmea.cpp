@@ -4,7 +4,8 @@
 
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <bbx/sim/trajectory.hpp>
 
 #include "random.hpp"
@@ -57,7 +58,7 @@ std::vector<NmeaSentence> generate_nmea(const Scenario& scenario, const Trajecto
   const double drive = std::sqrt(std::max(0.0, 1.0 - phi * phi));
   Eigen::Vector3d err(g.horizontal_sigma_m * rng.normal(), g.horizontal_sigma_m * rng.normal(),
                       g.vertical_sigma_m * rng.normal());
-  const double lat0 = g.origin_lat_deg * bbx::parse::rad_per_deg;
+  const double lat0 = g.origin_lat_deg * bbx::imu::rad_per_deg;
   const double s2 = std::sin(lat0) * std::sin(lat0);
   const double meridian = kWgs84A * (1.0 - kWgs84E2) / std::pow(1.0 - kWgs84E2 * s2, 1.5);
   const double normal = kWgs84A / std::sqrt(1.0 - kWgs84E2 * s2);
@@ -88,13 +89,13 @@ std::vector<NmeaSentence> generate_nmea(const Scenario& scenario, const Trajecto
     std::vector<std::string> bodies;
     if (fix) {
       const Eigen::Vector3d p = s.position_ned_m + err;
-      const double lat = g.origin_lat_deg + p.x() / meridian / bbx::parse::rad_per_deg;
-      const double lon = g.origin_lon_deg + p.y() / (normal * std::cos(lat0)) / bbx::parse::rad_per_deg;
+      const double lat = g.origin_lat_deg + p.x() / meridian / bbx::imu::rad_per_deg;
+      const double lon = g.origin_lon_deg + p.y() / (normal * std::cos(lat0)) / bbx::imu::rad_per_deg;
       const double alt = g.origin_alt_m - p.z();
       const double ground = std::hypot(s.velocity_ned_mps.x(), s.velocity_ned_mps.y());
       const double speed = std::max(0.0, ground + speed_noise);
       if (ground > 0.5) {  // receivers hold the last course when (nearly) stopped
-        course_deg = std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x()) / bbx::parse::rad_per_deg;
+        course_deg = std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x()) / bbx::imu::rad_per_deg;
         if (course_deg < 0.0) course_deg += 360.0;
       }
       const std::string lat_s = coordinate(lat, true);

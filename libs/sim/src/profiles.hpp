@@ -2,10 +2,11 @@
 // Internal smooth time profiles shared by the segment models.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace bbx::sim::detail {
 
-inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kPi = std::numbers::pi;
 
 /// Envelope over [0, T] rising and falling with raised-cosine ramps of length r (<= T/2):
 /// value (0..1), first and second derivative, and its integral from 0.

@@ -6,7 +6,8 @@
 
 #include <Eigen/Geometry>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 #include "profiles.hpp"
 #include "random.hpp"
@@ -84,8 +85,8 @@ Scenario multi_pose_static(int poses, int accel_fs_code, double hold_s) {
     const Eigen::Vector3d up(r * std::cos(golden * i), r * std::sin(golden * i), z);
     PoseSegment p;
     p.heading_deg = 17.0 * i;
-    p.roll_deg = std::atan2(up.y(), up.z()) / bbx::parse::rad_per_deg;
-    p.pitch_deg = std::clamp(std::asin(std::clamp(up.x(), -1.0, 1.0)) / bbx::parse::rad_per_deg, -85.0, 85.0);
+    p.roll_deg = std::atan2(up.y(), up.z()) / bbx::imu::rad_per_deg;
+    p.pitch_deg = std::clamp(std::asin(std::clamp(up.x(), -1.0, 1.0)) / bbx::imu::rad_per_deg, -85.0, 85.0);
     p.transition_s = 2.0;
     p.duration_s = 2.0 + hold_s;
     s.segments.emplace_back(p);
@@ -101,7 +102,7 @@ Scenario mag_tumble(int n_samples, double tilt_max_deg, double spin_rate_dps) {
     const Eigen::Vector3d m = s.earth.field_ned_uT().normalized();
     const Eigen::Matrix3d r =
         Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), m).toRotationMatrix();
-    const Eigen::Vector3d e = detail::euler_zyx(r) / bbx::parse::rad_per_deg;
+    const Eigen::Vector3d e = detail::euler_zyx(r) / bbx::imu::rad_per_deg;
     s.initial_heading_deg = e(0);
     s.initial_pitch_deg = e(1);
     s.initial_roll_deg = e(2);

@@ -5,7 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <bbx/sim/dlpf.hpp>
 #include <bbx/sim/trajectory.hpp>
 
@@ -17,7 +18,7 @@ namespace bbx::sim {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kDeg = bbx::parse::rad_per_deg;
+constexpr double kDeg = bbx::imu::rad_per_deg;
 constexpr double kDt = 1.0 / internal_rate_hz;
 constexpr std::int64_t kDtUs = 1000;
 
@@ -119,7 +120,7 @@ struct Simulation::Impl {
     // White noise per internal sample: one-sided density N -> sigma = N sqrt(fs / 2).
     const double half_fs = std::sqrt(0.5 * internal_rate_hz);
     const double sg = errors.gyro.noise_density_dps_rthz * kDeg * half_fs;
-    const double sa = errors.accel.noise_density_g_rthz * bbx::parse::standard_gravity_mps2 * half_fs;
+    const double sa = errors.accel.noise_density_g_rthz * bbx::imu::standard_gravity_mps2 * half_fs;
     Vector3d w = errors.gyro.scale_misalignment * truth.gyro_in_mpu_rads + gyro_bias(t);
     Vector3d f = errors.accel.scale_misalignment * truth.accel_in_mpu_mps2 + accel_offset(t);
     for (Eigen::Index i = 0; i < 3; ++i) {
@@ -129,18 +130,18 @@ struct Simulation::Impl {
       // Self-test actuation (eq. 2.8 response at FS 0, converted with the FS 0 scale).
       if (cfg.gyro_self_test(static_cast<int>(i))) {
         w(i) += self_test_otp_lsb(errors.factory_codes.gyro[axis], 0) /
-                *bbx::parse::gyro_lsb_per_dps(0) * kDeg * errors.gyro.self_test_gain(i);
+                *bbx::imu::gyro_lsb_per_dps(0) * kDeg * errors.gyro.self_test_gain(i);
       }
       if (cfg.accel_self_test(static_cast<int>(i))) {
         f(i) += self_test_otp_lsb(errors.factory_codes.accel[axis], 0) /
-                *bbx::parse::accel_lsb_per_g(0) * bbx::parse::standard_gravity_mps2 *
+                *bbx::imu::accel_lsb_per_g(0) * bbx::imu::standard_gravity_mps2 *
                 errors.accel.self_test_gain(i);
       }
     }
     // ADC range of the current FS (clipping happens before the digital filter).
-    const double w_max = 32768.0 / (*bbx::parse::gyro_lsb_per_dps(cfg.gyro_fs_code()) / kDeg);
-    const double f_max = 32768.0 / (*bbx::parse::accel_lsb_per_g(cfg.accel_fs_code()) /
-                                    bbx::parse::standard_gravity_mps2);
+    const double w_max = 32768.0 / (*bbx::imu::gyro_lsb_per_dps(cfg.gyro_fs_code()) / kDeg);
+    const double f_max = 32768.0 / (*bbx::imu::accel_lsb_per_g(cfg.accel_fs_code()) /
+                                    bbx::imu::standard_gravity_mps2);
     w = w.cwiseMax(-w_max).cwiseMin(w_max);
     f = f.cwiseMax(-f_max).cwiseMin(f_max);
     if (!started) {
@@ -156,9 +157,9 @@ struct Simulation::Impl {
   void latch(std::int64_t k, double t) {
     const int gcode = (cfg.gyro_config & 0x03) != 0 ? 7 : cfg.dlpf_code();
     const int acode = (cfg.accel_config2 & 0x08) != 0 ? 7 : cfg.accel_dlpf_code();
-    const double g_lsb = *bbx::parse::gyro_lsb_per_dps(cfg.gyro_fs_code()) / kDeg;  // per rad/s
-    const double a_lsb = *bbx::parse::accel_lsb_per_g(cfg.accel_fs_code()) /
-                         bbx::parse::standard_gravity_mps2;  // per m/s^2
+    const double g_lsb = *bbx::imu::gyro_lsb_per_dps(cfg.gyro_fs_code()) / kDeg;  // per rad/s
+    const double a_lsb = *bbx::imu::accel_lsb_per_g(cfg.accel_fs_code()) /
+                         bbx::imu::standard_gravity_mps2;  // per m/s^2
     MpuOutput o;
     o.tick = ticks++;
     o.t_s = t;
@@ -216,12 +217,12 @@ struct Simulation::Impl {
 
   void measure(double t_m, bool self_test) {
     const int bits = (cntl1_now & 0x10) != 0 ? 16 : 14;
-    const double res = *bbx::parse::mag_uT_per_lsb(bits);
-    const int max_counts = *bbx::parse::mag_max_abs_counts(bits);
+    const double res = *bbx::imu::mag_uT_per_lsb(bits);
+    const int max_counts = *bbx::imu::mag_max_abs_counts(bits);
     Vector3d h;
     if (self_test && mag_cfg.self_field()) {
       // Internal source, uT (ambient excluded; consistent with the thesis printout hx=+3, hy=-1).
-      h = errors.mag.self_test_field_lsb16 * *bbx::parse::mag_uT_per_lsb(16);
+      h = errors.mag.self_test_field_lsb16 * *bbx::imu::mag_uT_per_lsb(16);
     } else {
       h = errors.mag.soft_iron * trajectory.at(t_m).mag_in_mag_uT + errors.mag.hard_iron_uT;
     }
@@ -234,7 +235,7 @@ struct Simulation::Impl {
     o.hofl = h.cwiseAbs().sum() >= 4912.0;
     for (std::size_t i = 0; i < 3; ++i) {
       const double counts =
-          h(static_cast<Eigen::Index>(i)) / (res * bbx::parse::mag_asa_factor(errors.mag.asa[i]));
+          h(static_cast<Eigen::Index>(i)) / (res * bbx::imu::mag_asa_factor(errors.mag.asa[i]));
       const double r = std::clamp(std::nearbyint(counts), -static_cast<double>(max_counts),
                                   static_cast<double>(max_counts));
       o.h_raw[i] = static_cast<std::int16_t>(r);

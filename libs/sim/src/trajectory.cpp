@@ -7,7 +7,8 @@
 
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 #include <bbx/sim/scenario_json.hpp>
 
 #include "profiles.hpp"
@@ -21,7 +22,7 @@ namespace {
 using detail::kPi;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-constexpr double kDeg = bbx::parse::rad_per_deg;
+constexpr double kDeg = bbx::imu::rad_per_deg;
 
 /// Kinematic state of the vehicle body.
 struct Kin {
@@ -544,7 +545,7 @@ Trajectory::Trajectory(const Scenario& scenario) : impl_(std::make_unique<Impl>(
       const Pulse pulse(crash->shape, crash->duration_s, crash->recorded);
       double dv = speed;
       if (crash->delta_v_kmh) dv = *crash->delta_v_kmh / 3.6;
-      if (crash->peak_g) dv = *crash->peak_g * bbx::parse::standard_gravity_mps2 / pulse.peak();
+      if (crash->peak_g) dv = *crash->peak_g * bbx::imu::standard_gravity_mps2 / pulse.peak();
       const double rot_s = crash->rotation_s > 0.0 ? crash->rotation_s : pulse.duration_s();
       const double dur = std::max(pulse.duration_s() + crash->stop_s, rot_s);
       auto cm = std::make_unique<CrashModel>(*crash, state, pulse, dv, dur);

@@ -15,7 +15,8 @@
 #include <Eigen/Core>
 
 #include <bbx/calib/fit_report.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -43,7 +44,7 @@ struct SixPointTerms {
 struct AccelFitParams {
   /// Magnitude the corrected static readings are fitted to. Standard gravity by default (the
   /// thesis fits |a| = 1 g); pass local gravity to calibrate against the local field.
-  double gravity_mps2 = parse::standard_gravity_mps2;
+  double gravity_mps2 = imu::standard_gravity_mps2;
   /// Model for fit_accel_lsq: "axis" (6 parameters, eq. 2.16), "misalignment" (9), or "auto"
   /// (misalignment when at least auto_misalignment_min_poses distinct poses exist).
   std::string model = "auto";

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include <bbx/calib/calibration.hpp>
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 
 namespace bbx::calib {
 
@@ -18,7 +18,7 @@ class ImuModel {
   [[nodiscard]] Eigen::Vector3d gyro_rads(const Eigen::Vector3d& raw_rads) const;
   [[nodiscard]] Eigen::Vector3d mag_uT(const Eigen::Vector3d& raw_uT) const;
   /// The sample with its SI fields corrected; raw counts, index, time and flags unchanged.
-  [[nodiscard]] parse::ImuSample apply(const parse::ImuSample& s) const;
+  [[nodiscard]] imu::ImuSample apply(const imu::ImuSample& s) const;
 
  private:
   Eigen::Vector3d gyro_bias_rads_;
@@ -28,7 +28,7 @@ class ImuModel {
   Eigen::Matrix3d mag_soft_iron_;
 };
 
-[[nodiscard]] std::vector<parse::ImuSample> apply_calibration(
-    const Calibration& c, std::span<const parse::ImuSample> samples);
+[[nodiscard]] std::vector<imu::ImuSample> apply_calibration(
+    const Calibration& c, std::span<const imu::ImuSample> samples);
 
 }  // namespace bbx::calib

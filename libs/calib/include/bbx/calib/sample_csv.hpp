@@ -1,8 +1,8 @@
 #pragma once
 // CSV input/output of samples for bbx-calib. Input: a header naming the columns, either raw
-// counts (ax_raw ay_raw az_raw gx_raw gy_raw gz_raw mx_raw my_raw mz_raw, converted with
-// parse/scales.hpp and the full-scale codes given) or SI (ax_mps2 .. gz_rads, mx_uT .. mz_uT);
-// SI columns win when both are present. Optional: index, t_s, flags. Lines starting with '#'
+// counts (ax_raw ay_raw az_raw gx_raw gy_raw gz_raw mx_raw my_raw mz_raw, converted by
+// bbx::imu::decode with the full-scale codes given, which also adds the flags they imply) or SI
+// (ax_mps2 .. gz_rads, mx_uT .. mz_uT); SI columns win when both are present. Optional: index, t_s, flags. Lines starting with '#'
 // are comments. Columns may come in any order; unknown columns are ignored.
 #include <array>
 #include <cstdint>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 
 namespace bbx::calib {
 
@@ -37,7 +37,7 @@ struct CsvInputParams {
 };
 
 struct SampleTable {
-  std::vector<parse::ImuSample> samples;
+  std::vector<imu::ImuSample> samples;
   bool has_accel = false;
   bool has_gyro = false;
   bool has_mag = false;
@@ -50,6 +50,6 @@ struct SampleTable {
 [[nodiscard]] SampleTable read_sample_csv(std::istream& in, const CsvInputParams& params = {});
 
 /// Writes t_s, index, the SI columns and flags (the calibrated CSV of `bbx-calib apply`).
-[[nodiscard]] std::string write_sample_csv(const std::vector<parse::ImuSample>& samples);
+[[nodiscard]] std::string write_sample_csv(const std::vector<imu::ImuSample>& samples);
 
 }  // namespace bbx::calib

@@ -16,7 +16,7 @@
 #include <bbx/fusion/madgwick.hpp>
 #include <bbx/fusion/remap.hpp>
 #include <bbx/fusion/sample_period.hpp>
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 
 namespace bbx::fusion {
 
@@ -62,7 +62,7 @@ struct FusionResult {
 
 /// Throws std::invalid_argument for invalid params or input (non-finite values, with the sample
 /// index), std::runtime_error if the e-compass window fails its static checks.
-[[nodiscard]] FusionResult fuse(std::span<const parse::ImuSample> samples,
+[[nodiscard]] FusionResult fuse(std::span<const imu::ImuSample> samples,
                                 const FuseParams& params);
 
 /// Receives each output sample, in input order.
@@ -71,7 +71,7 @@ using OrientationSink = std::function<void(const OrientationSample&)>;
 /// Streaming form of fuse(): hands each output sample to `sink` instead of storing it
 /// (`samples` of the result stays empty), so a long log is not held twice in memory. Same
 /// numbers, same errors.
-[[nodiscard]] FusionResult fuse(std::span<const parse::ImuSample> samples,
+[[nodiscard]] FusionResult fuse(std::span<const imu::ImuSample> samples,
                                 const FuseParams& params, const OrientationSink& sink);
 
 }  // namespace bbx::fusion

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <bbx/parse/grammar.hpp>
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 
 namespace bbx::parse {
 
@@ -59,7 +59,7 @@ struct ImuLog {
   std::optional<RingGeometry> ring;            ///< nullopt if the header did not give a usable ring
   std::optional<double> sample_period_s;       ///< declared period
   std::optional<std::uint32_t> trigger_address;
-  std::vector<ImuSample> samples;              ///< accepted samples, chronological
+  std::vector<imu::ImuSample> samples;         ///< accepted samples, chronological
   std::optional<std::size_t> trigger_sample;   ///< index into samples of the trigger sample
   std::size_t expected_samples = 0;            ///< positions in the recorded range
   std::size_t missing_samples = 0;             ///< expected - accepted

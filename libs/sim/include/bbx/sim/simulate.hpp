@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 #include <bbx/sim/ak8963_registers.hpp>
 #include <bbx/sim/device_errors.hpp>
 #include <bbx/sim/mpu_registers.hpp>
@@ -29,7 +29,7 @@ struct SimResult {
   std::vector<TruthState> truth;
   /// Decoded samples: raw counts + datasheet SI (mag with ASA applied), t_s = tick time,
   /// index = tick number; flags: saturation, mag overflow (HOFL), mag not fresh (no DRDY).
-  std::vector<bbx::parse::ImuSample> samples;
+  std::vector<bbx::imu::ImuSample> samples;
   /// Register values per tick (incl. TEMP_OUT, ST1, ST2).
   std::vector<TickRegisters> registers;
   /// The error set used (exactly the scenario's), ASA included.

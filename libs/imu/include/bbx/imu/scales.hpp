@@ -1,16 +1,13 @@
 #pragma once
-// Datasheet scale factors of the MPU-9250 / AK8963, the only conversion from raw counts to SI the
-// parser applies (uncalibrated). Shared by parse (decode), sim (quantise) and calib (raw CSV input).
+// Datasheet scale tables of the MPU-9250 / AK8963 (uncalibrated): full-scale codes -> LSB per
+// unit, the AK8963 data range and the ASA sensitivity adjustment. decode.hpp turns them into the
+// one raw -> SI conversion; the simulator quantises with the same tables.
 // Sources: MPU-9250 Product Specification rev 1.1, Tables 1-2 (sensitivity scale factors);
-// AK8963 datasheet, section 8.3.11 and eq. for ASA (thesis eq. 2.9).
+// AK8963 datasheet, sections 8.3.4 (data range) and 8.3.11 (ASA, thesis 2.9).
 #include <cstdint>
 #include <optional>
 
-namespace bbx::parse {
-
-inline constexpr double standard_gravity_mps2 = 9.80665;  // CGPM 1901, thesis G_PADRAO
-inline constexpr double pi = 3.14159265358979323846;
-inline constexpr double rad_per_deg = pi / 180.0;
+namespace bbx::imu {
 
 /// ACCEL_FS_SEL code 0..3 (+-2/4/8/16 g). LSB per g: 16384 / 2^code.
 [[nodiscard]] constexpr std::optional<double> accel_lsb_per_g(int fs_code) {
@@ -46,18 +43,18 @@ inline constexpr double rad_per_deg = pi / 180.0;
   if (output_bits == 14) return 0.6;
   return std::nullopt;
 }
-/// Largest magnitude of a valid AK8963 reading per axis (datasheet 8.3.5: 16-bit -32760..32760,
-/// 14-bit -8190..8190); beyond it the chip sets HOFL.
+/// Largest magnitude the AK8963 data registers hold for a measurement (datasheet 8.3.4: 16-bit
+/// -32760..32760, 14-bit -8190..8190). A value beyond it is not a measurement (decode.hpp).
 [[nodiscard]] constexpr std::optional<int> mag_max_abs_counts(int output_bits) {
   if (output_bits == 16) return 32760;
   if (output_bits == 14) return 8190;
   return std::nullopt;
 }
 
-/// Sensitivity adjustment from the fuse-ROM ASA byte (AK8963 datasheet 8.3.11, thesis eq. 2.9):
+/// Sensitivity adjustment from the fuse-ROM ASA byte (AK8963 datasheet 8.3.11, thesis 2.9):
 /// H_adj = H * ((ASA - 128) * 0.5 / 128 + 1).
 [[nodiscard]] constexpr double mag_asa_factor(std::uint8_t asa) {
   return (static_cast<double>(asa) - 128.0) * 0.5 / 128.0 + 1.0;
 }
 
-}  // namespace bbx::parse
+}  // namespace bbx::imu
