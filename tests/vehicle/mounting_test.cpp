@@ -48,7 +48,7 @@ bbx::sim::Scenario drive(const Matrix3d& body_from_mpu, std::uint64_t seed) {
 }
 
 struct Data {
-  std::vector<bbx::parse::ImuSample> imu;
+  std::vector<bbx::imu::ImuSample> imu;
   std::vector<bbx::parse::GpsRecord> gps;
 };
 
@@ -58,7 +58,7 @@ Data dump_like(const bbx::sim::Scenario& s, double stamp_delay_s = 0.12) {
   const Matrix3d sa_inv = r.errors.accel.scale_misalignment.inverse();
   const Matrix3d sg_inv = r.errors.gyro.scale_misalignment.inverse();
   for (std::size_t i = 0; i < r.samples.size(); ++i) {
-    bbx::parse::ImuSample x = r.samples[i];
+    bbx::imu::ImuSample x = r.samples[i];
     x.accel_mps2 = sa_inv * (x.accel_mps2 - r.accel_offset_mps2[i]);
     x.gyro_rads = sg_inv * (x.gyro_rads - r.gyro_bias_rads[i]);
     d.imu.push_back(x);
@@ -130,7 +130,7 @@ TEST(Mounting, NoMotionIsNotValid) {
 
 TEST(Mounting, NoRestIsNotValid) {
   const Data d = dump_like(drive(Matrix3d::Identity(), 10));
-  std::vector<bbx::parse::ImuSample> moving;
+  std::vector<bbx::imu::ImuSample> moving;
   for (const auto& x : d.imu)
     if (x.t_s > 6.0 && x.t_s < 30.0) moving.push_back(x);
   const Mounting m = bbx::vehicle::estimate_mounting(moving, d.gps);

@@ -70,7 +70,7 @@ std::vector<std::string> EventParams::validate() const {
   return e;
 }
 
-Analysis analyze(std::span<const parse::ImuSample> samples, std::span<const parse::GpsRecord> gps_records,
+Analysis analyze(std::span<const imu::ImuSample> samples, std::span<const parse::GpsRecord> gps_records,
                  const CaptureInfo& info, const vehicle::Mounting& mounting, const EventParams& p,
                  const SpeedSeries& speed) {
   if (const auto e = p.validate(); !e.empty()) throw std::invalid_argument(e.front());

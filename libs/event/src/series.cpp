@@ -18,13 +18,13 @@ std::size_t BodySeries::index(double t_s) const {
   return static_cast<std::size_t>(std::clamp(x, 0.0, static_cast<double>(f_body.size() - 1)));
 }
 
-BodySeries make_series(std::span<const parse::ImuSample> s, const CaptureInfo& info,
+BodySeries make_series(std::span<const imu::ImuSample> s, const CaptureInfo& info,
                        const Eigen::Matrix3d& body_from_mpu, double clip_fraction) {
   BodySeries out;
   out.dt_s = info.sample_period_s;
   out.body_from_mpu = body_from_mpu;
   out.accel_delay_s = accel_dlpf(info.accel_dlpf_code).delay_ms / 1000.0;
-  std::vector<const parse::ImuSample*> ok;
+  std::vector<const imu::ImuSample*> ok;
   for (const auto& x : s)
     if (std::isfinite(x.t_s) && (ok.empty() || x.t_s > ok.back()->t_s)) ok.push_back(&x);
   if (ok.empty()) return out;
@@ -35,7 +35,7 @@ BodySeries make_series(std::span<const parse::ImuSample> s, const CaptureInfo& i
   out.near_fs.assign(n, {false, false, false});
   std::vector<bool> have(n, false);
   const double limit = clip_fraction * 32768.0;
-  for (const parse::ImuSample* x : ok) {
+  for (const imu::ImuSample* x : ok) {
     const auto k = static_cast<std::size_t>(std::llround((x->t_s - out.t0_s) / out.dt_s));
     if (k >= n) continue;
     have[k] = true;

@@ -29,7 +29,7 @@ struct BodySeries {
   [[nodiscard]] std::size_t index(double t_s) const;
 };
 
-[[nodiscard]] BodySeries make_series(std::span<const parse::ImuSample> s, const CaptureInfo& info,
+[[nodiscard]] BodySeries make_series(std::span<const imu::ImuSample> s, const CaptureInfo& info,
                                      const Eigen::Matrix3d& body_from_mpu, double clip_fraction);
 
 /// GPS speed (m/s) and course at the fix time, stamp delay removed; linear interpolation.

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include <bbx/event/part563.hpp>
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 #include <bbx/parse/records.hpp>
 #include <bbx/vehicle/mounting.hpp>
 
@@ -152,7 +152,7 @@ struct Analysis {
 
 /// samples: calibrated, MPU frame, chronological on the dump's t_s axis. Throws
 /// std::invalid_argument on invalid params or a mounting whose valid flag is false.
-[[nodiscard]] Analysis analyze(std::span<const parse::ImuSample> samples,
+[[nodiscard]] Analysis analyze(std::span<const imu::ImuSample> samples,
                                std::span<const parse::GpsRecord> gps, const CaptureInfo& info,
                                const vehicle::Mounting& mounting, const EventParams& params = {},
                                const SpeedSeries& speed = {});
