@@ -28,7 +28,7 @@ TEST(Scenarios, AllBundledFilesLoadAndRoundTripThroughJson) {
     EXPECT_EQ(scenario_to_json(parse_scenario_json(once)), once) << entry.path();
     ++n;
   }
-  EXPECT_EQ(n, 7);
+  EXPECT_GE(n, 12);  // 7 original + 5 crash scenarios of issue 11 (other issues add more)
 }
 
 TEST(Scenarios, JsonErrorsNameTheField) {
