@@ -1,3 +1,6 @@
 add_executable(bbx_parse_bench parse_bench.cpp)
 target_link_libraries(bbx_parse_bench PRIVATE bbx::parse benchmark::benchmark)
 bbx_target_warnings(bbx_parse_bench)
+add_executable(bbx_parse_make_input make_parse_input.cpp)
+target_link_libraries(bbx_parse_make_input PRIVATE bbx::parse)
+bbx_target_warnings(bbx_parse_make_input)

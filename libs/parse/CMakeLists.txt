@@ -1,15 +1,25 @@
 # bbx_parse: verify and decode black-box serial dumps (docs/dump-format.md), write bbx-parse outputs.
 add_library(bbx_parse
   src/crc16.cpp
+  src/cross_checks.cpp
   src/diagnostic.cpp
-  src/dump_parser.cpp
   src/dump_writer.cpp
   src/export.cpp
+  src/framing.cpp
   src/gps_decode.cpp
+  src/gps_log.cpp
+  src/gps_records.cpp
   src/grammar.cpp
+  src/huge_pages.cpp
+  src/imu_header.cpp
+  src/imu_log.cpp
+  src/imu_records.cpp
+  src/named_fields.cpp
   src/read_file.cpp
+  src/record_fields.cpp
   src/records.cpp
   src/ring.cpp
+  src/section_machine.cpp
   src/sha256.cpp
 )
 add_library(bbx::parse ALIAS bbx_parse)

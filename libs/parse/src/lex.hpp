@@ -1,12 +1,11 @@
 #pragma once
-// Internal lexing helpers of the dump parser: line classification pieces, strict decimal numbers
-// (docs/dump-format.md sections 1, 2, 4). Not installed, not part of the API.
+// Internal lexing helpers of the dump parser: printable bytes and the record checksum suffix
+// (docs/dump-format.md sections 1, 2). Numbers: decimal.hpp. Not installed, not part of the API.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
 #include <bbx/parse/crc16.hpp>
-#include <bbx/parse/grammar.hpp>
 
 namespace bbx::parse::detail {
 
@@ -18,41 +17,6 @@ namespace bbx::parse::detail {
     bad |= static_cast<unsigned>(u < 0x20u) | static_cast<unsigned>(u > 0x7Eu);
   }
   return bad == 0;
-}
-
-enum class NumStatus { ok, not_a_number, out_of_range };
-
-/// Strict decimal: -?(0|[1-9][0-9]*), no "-0", at most 18 digits (larger is out_of_range).
-[[nodiscard]] inline NumStatus parse_decimal(std::string_view s, std::int64_t& out) noexcept {
-  std::size_t i = 0;
-  bool neg = false;
-  if (i < s.size() && s[i] == '-') {
-    neg = true;
-    ++i;
-  }
-  const std::size_t digits = s.size() - i;
-  if (digits == 0) return NumStatus::not_a_number;
-  if (s[i] == '0' && (digits > 1 || neg)) return NumStatus::not_a_number;
-  std::int64_t v = 0;
-  for (; i < s.size(); ++i) {
-    const auto d = static_cast<unsigned>(static_cast<unsigned char>(s[i]) - '0');
-    if (d > 9) return NumStatus::not_a_number;
-    if (digits > 18) continue;  // keep scanning for non-digits, then report range
-    v = v * 10 + static_cast<std::int64_t>(d);
-  }
-  if (digits > 18) return NumStatus::out_of_range;
-  out = neg ? -v : v;
-  return NumStatus::ok;
-}
-
-/// parse_decimal plus the range of a numeric FieldType.
-[[nodiscard]] inline NumStatus parse_typed(std::string_view s, FieldType type,
-                                           std::int64_t& out) noexcept {
-  const NumStatus st = parse_decimal(s, out);
-  if (st != NumStatus::ok) return st;
-  const auto range = int_range(type);
-  if (range && (out < range->min || out > range->max)) return NumStatus::out_of_range;
-  return NumStatus::ok;
 }
 
 enum class CrcStatus { ok, absent, malformed, mismatch };

@@ -28,6 +28,12 @@ namespace bbx::parse::detail {
 using DiagFn = std::function<void(Severity, DiagKind, std::size_t line, std::string field,
                                   std::string message)>;
 
+/// Ring geometry declared by an m or g header (record_bytes, ring_start/end_address,
+/// first/last_address); reports an inconsistent header through `diag` at `line`. nullopt if a field
+/// is missing (already reported) or the geometry is unusable.
+[[nodiscard]] std::optional<RingGeometry> ring_from_header(const NamedRecord& header,
+                                                           std::size_t line, const DiagFn& diag);
+
 struct Placement {
   std::vector<std::int64_t> pos;  ///< chronological position of each kept record
   std::size_t rejected = 0;

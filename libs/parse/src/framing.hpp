@@ -1,0 +1,39 @@
+#pragma once
+// Internal: line framing of a dump (docs/dump-format.md section 1): splitting the input into
+// lines and telling structural lines from everything else. Not installed.
+#include <cstddef>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+namespace bbx::parse::detail {
+
+enum class LineKind { blank, version, begin, end_marker, end_line, other };
+
+/// Kind of a line (terminator removed). Data lines are recognised by their first bytes only.
+[[nodiscard]] LineKind classify(std::string_view line) noexcept;
+
+/// "byte 0xHH at column N" for the first non-printable byte, "no bad byte" if none.
+[[nodiscard]] std::string describe_byte(std::string_view line);
+
+/// Calls on_line(text, line_number, byte_offset) for every line: LF-terminated, a CR before the
+/// LF removed, a last line without LF included. Returns the number of lines.
+template <class F>
+std::size_t for_each_line(std::string_view in, F&& on_line) {
+  std::size_t pos = 0;
+  std::size_t no = 0;
+  while (pos < in.size()) {
+    const void* nl = std::memchr(in.data() + pos, '\n', in.size() - pos);
+    const std::size_t end =
+        nl == nullptr ? in.size()
+                      : static_cast<std::size_t>(static_cast<const char*>(nl) - in.data());
+    std::string_view t = in.substr(pos, end - pos);
+    if (!t.empty() && t.back() == '\r') t.remove_suffix(1);
+    ++no;
+    on_line(t, no, pos);
+    pos = end + 1;
+  }
+  return no;
+}
+
+}  // namespace bbx::parse::detail

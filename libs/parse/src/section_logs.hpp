@@ -1,0 +1,66 @@
+#pragma once
+// Internal: what happens to a section after its last line: the m header read into scales, time
+// base and trigger (imu_header.cpp), the records placed on the ring and converted (imu_log.cpp,
+// gps_log.cpp), and the checks across sections (cross_checks.cpp). Not installed.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <bbx/parse/dump.hpp>
+
+#include "parse_state.hpp"
+#include "ring.hpp"
+
+namespace bbx::parse::detail {
+
+/// What the m header says about the samples. Unknown scales stay nullopt (t_s / SI become NaN).
+struct ImuHeaderInfo {
+  std::optional<double> accel_lsb_per_g;
+  std::optional<double> gyro_lsb_per_dps;
+  std::optional<double> mag_uT_per_lsb;
+  std::optional<int> mag_max_abs_counts;
+  std::array<std::optional<std::uint8_t>, 3> asa;  ///< fuse-ROM ASA bytes x, y, z
+  std::optional<std::int64_t> sample_period_us;    ///< positive, else nullopt
+  std::optional<std::int64_t> trigger_position;    ///< chronological ring position of the trigger
+};
+
+/// Reads the m header: scales, time base (fills log.sample_period_s), ring (log.ring) and
+/// trigger (log.trigger_address); reports inconsistent fields at the header's begin line.
+[[nodiscard]] ImuHeaderInfo read_imu_header(ImuLog& log, Diags& diags);
+
+/// Places the parsed m records on the ring, converts them to SI and stores them in r.imu.
+/// `end_line` is the section's end line (0 if unclosed). Returns the trigger's ring position.
+std::optional<std::int64_t> finish_imu(ParseResult& r, std::vector<ImuSample> records,
+                                       std::size_t end_line, Diags& diags);
+
+/// Places the g records, decodes their NMEA text and puts them on the IMU time base.
+void finish_gps(ParseResult& r, std::vector<GpsRecord> records, std::size_t end_line,
+                std::optional<std::int64_t> imu_trigger_position, Diags& diags);
+
+/// Checks between sections (l against the m header); warnings only.
+void cross_checks(ParseResult& r, Diags& diags);
+
+/// DiagFn (ring.hpp) reporting into `diags` for section s.
+[[nodiscard]] DiagFn section_diag_fn(Diags& diags, SectionId s);
+
+/// place_records for a section's records: records rejected there move from accepted to rejected
+/// in the section's count; a section whose ring is unusable gets one inconsistent_header error
+/// (`what` names its records) at the header line. end_line 0 = unclosed (the header line is used).
+template <class T>
+Placement place_section(std::vector<T>& recs, const NamedRecord& header,
+                        const std::optional<RingGeometry>& ring, std::size_t end_line,
+                        SectionCount& count, SectionId s, const char* what, Diags& diags) {
+  Placement pl = place_records(recs, ring, end_line != 0 ? end_line : header.begin_line,
+                               section_diag_fn(diags, s));
+  count.accepted -= pl.rejected;
+  count.rejected += pl.rejected;
+  if (!pl.chronological && !recs.empty()) {
+    diags.add(Severity::error, DiagKind::inconsistent_header, header.begin_line, s,
+              "first_address", std::string("ring geometry incomplete or invalid: ") + what);
+  }
+  return pl;
+}
+
+}  // namespace bbx::parse::detail
