@@ -11,6 +11,8 @@ add_library(bbx_parse
   src/gps_records.cpp
   src/grammar.cpp
   src/huge_pages.cpp
+  src/imu_csv_reader.cpp
+  src/imu_csv_writer.cpp
   src/imu_header.cpp
   src/imu_log.cpp
   src/imu_records.cpp

@@ -8,9 +8,10 @@ add_executable(bbx_parse_tests
   writer_test.cpp
   export_test.cpp
   decimal_test.cpp
+  imu_csv_test.cpp
 )
-target_link_libraries(bbx_parse_tests PRIVATE bbx::parse GTest::gtest GTest::gtest_main)
-# decimal_test checks the parser's internal fast path against its plain rule.
+target_link_libraries(bbx_parse_tests PRIVATE bbx::parse fmt::fmt GTest::gtest GTest::gtest_main)
+# decimal_test and imu_csv_test check internal fast paths against their plain references.
 target_include_directories(bbx_parse_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../libs/parse/src)
 target_compile_definitions(bbx_parse_tests PRIVATE
   BBX_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")

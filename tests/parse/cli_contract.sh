@@ -1,5 +1,6 @@
 #!/bin/sh
-# bbx-parse CLI contract (issue 2): five outputs, SHA-256 = sha256sum of the input, exit codes.
+# bbx-parse CLI contract (issue 2): five outputs, SHA-256 = sha256sum of the input in the JSON
+# outputs, CSV headers on line 1, exit codes.
 set -eu
 BIN=$1
 DATA=$2
@@ -12,10 +13,14 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 sum=$(sha256sum "$DATA/dump-full.txt" | cut -d' ' -f1)
 for f in imu.csv gps.csv poweron.json factory.json parse-report.json; do
   test -s "$OUT/full/$f" || fail "missing $f"
+done
+for f in poweron.json factory.json parse-report.json; do
   grep -q "$sum" "$OUT/full/$f" || fail "$f lacks input sha256 $sum"
 done
+sed -n 1p "$OUT/full/gps.csv" | grep -q "^index,sram_address,mpu_address," || fail "gps.csv header"
+ls "$OUT/full" | grep -q partial && fail "temporary file left in the output directory"
 header='index,t_s,ax_mps2,ay_mps2,az_mps2,gx_rads,gy_rads,gz_rads,mx_uT,my_uT,mz_uT,ax_raw,ay_raw,az_raw,gx_raw,gy_raw,gz_raw,mx_raw,my_raw,mz_raw,flags'
-sed -n 2p "$OUT/full/imu.csv" | grep -q "^$header" || fail "imu.csv header"
+sed -n 1p "$OUT/full/imu.csv" | grep -q "^$header" || fail "imu.csv header"
 grep -q "sha256 $sum" "$OUT/full.stderr" || fail "summary on stderr"
 
 # stdin gives the same data files

@@ -27,18 +27,17 @@ TEST(Export, ImuCsvHeaderRowsAndValues) {
   std::ostringstream out;
   write_imu_csv(out, r);
   const auto lines = lines_of(out.str());
-  ASSERT_EQ(lines.size(), 2u + 20u);
-  EXPECT_NE(lines[0].find("input_sha256 " + r.input_sha256), std::string::npos);
-  EXPECT_EQ(lines[1],
+  ASSERT_EQ(lines.size(), 1u + 20u);
+  EXPECT_EQ(lines[0],
             "index,t_s,ax_mps2,ay_mps2,az_mps2,gx_rads,gy_rads,gz_rads,mx_uT,my_uT,mz_uT,"
             "ax_raw,ay_raw,az_raw,gx_raw,gy_raw,gz_raw,mx_raw,my_raw,mz_raw,flags,sram_address,"
             "line");
   // Oldest sample: slot 7, raw (-113 78 4114 -3 12 -7 207 -45 -1623), t = -0.15 s.
-  EXPECT_EQ(lines[2].substr(0, 17), "7,-0.150000,-0.27");
-  EXPECT_NE(lines[2].find(",-113,78,4114,-3,12,-7,207,-45,-1623,0,126,174"), std::string::npos);
+  EXPECT_EQ(lines[1].substr(0, 17), "7,-0.150000,-0.27");
+  EXPECT_NE(lines[1].find(",-113,78,4114,-3,12,-7,207,-45,-1623,0,126,174"), std::string::npos);
   // Trigger row: t_s 0 and flag 128; ax = 20000 / 4096 * 9.80665 = 47.884033203125 -> 9 digits.
-  EXPECT_EQ(lines[2 + 15].substr(0, 22), "2,0.000000,47.8840332,");
-  EXPECT_NE(lines[2 + 15].find(",128,36,169"), std::string::npos);
+  EXPECT_EQ(lines[1 + 15].substr(0, 22), "2,0.000000,47.8840332,");
+  EXPECT_NE(lines[1 + 15].find(",128,36,169"), std::string::npos);
 }
 
 TEST(Export, GpsCsvKeepsRawText) {
@@ -46,12 +45,12 @@ TEST(Export, GpsCsvKeepsRawText) {
   std::ostringstream out;
   write_gps_csv(out, r);
   const auto lines = lines_of(out.str());
-  ASSERT_EQ(lines.size(), 2u + 5u);
-  EXPECT_EQ(lines[1].substr(0, 60),
+  ASSERT_EQ(lines.size(), 1u + 5u);
+  EXPECT_EQ(lines[0].substr(0, 60),
             "index,sram_address,mpu_address,t_s,valid_fix,lat_deg,lon_deg");
-  EXPECT_EQ(lines[2].substr(0, 61),
+  EXPECT_EQ(lines[1].substr(0, 61),
             "0,229376,144,-0.140000,1,-15.785390000,-47.876130000,40,21.6,");
-  EXPECT_NE(lines[2].find(",A,153010.000,240720,1547.1234,S,04752.5678,W,"), std::string::npos);
+  EXPECT_NE(lines[1].find(",A,153010.000,240720,1547.1234,S,04752.5678,W,"), std::string::npos);
 }
 
 TEST(Export, ReportJsonKeys) {

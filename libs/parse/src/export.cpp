@@ -1,11 +1,11 @@
 #include <bbx/parse/export.hpp>
+#include <bbx/parse/imu_csv.hpp>
 
 #include <bbx/version.hpp>
 
 #include <cmath>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -26,11 +26,6 @@ void put_opt(std::string& line, const std::optional<double>& v, const char* form
   } else {
     put_g9(line, *v);
   }
-}
-
-std::string provenance_comment(const ParseResult& r) {
-  return fmt::format("# bbx-parse {} git {} input_sha256 {} format_version {}\n", version_string,
-                     git_hash, r.input_sha256, r.format_version);
 }
 
 Json named_json(const NamedRecord& rec) {
@@ -101,40 +96,33 @@ Json opt_json(const std::optional<T>& v) {
   return v ? Json(*v) : Json(nullptr);
 }
 
-void write_file(const std::filesystem::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << bytes;
-  out.close();
-  if (!out) throw WriteError(fmt::format("{}: cannot write", path.string()));
+// Writes `path` completely or not at all: a temporary file next to it, renamed into place.
+template <class F>
+void write_file(const std::filesystem::path& path, F&& fill) {
+  std::filesystem::path tmp = path;
+  tmp += ".partial";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (out) fill(out);
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw WriteError(fmt::format("{}: cannot write", path.string()));
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw WriteError(fmt::format("{}: cannot write: {}", path.string(), ec.message()));
+  }
 }
 
 }  // namespace
 
-void write_imu_csv(std::ostream& out, const ParseResult& r) {
-  out << provenance_comment(r);
-  out << "index,t_s,ax_mps2,ay_mps2,az_mps2,gx_rads,gy_rads,gz_rads,mx_uT,my_uT,mz_uT,"
-         "ax_raw,ay_raw,az_raw,gx_raw,gy_raw,gz_raw,mx_raw,my_raw,mz_raw,flags,sram_address,line\n";
-  std::string line;
-  for (const ImuSample& s : r.imu.samples) {
-    line.clear();
-    auto it = std::back_inserter(line);
-    fmt::format_to(it, "{},{:.6f}", s.index, s.t_s);
-    for (const Eigen::Vector3d* v : {&s.accel_mps2, &s.gyro_rads, &s.mag_uT}) {
-      for (Eigen::Index a = 0; a < 3; ++a) {
-        line.push_back(',');
-        put_g9(line, (*v)[a]);
-      }
-    }
-    for (const RawTriple* t : {&s.accel_raw, &s.gyro_raw, &s.mag_raw}) {
-      for (const std::int16_t c : t->xyz) fmt::format_to(it, ",{}", c);
-    }
-    fmt::format_to(it, ",{},{},{}\n", s.flags, s.sram_address, s.line);
-    out << line;
-  }
-}
-
 void write_gps_csv(std::ostream& out, const ParseResult& r) {
-  out << provenance_comment(r);
   out << "index,sram_address,mpu_address,t_s,valid_fix,lat_deg,lon_deg,speed_kmh,speed_knots,"
          "course_deg,altitude_m,pdop,hdop,vdop,satellites";
   for (std::size_t k = gps_first_text_field; k < gps_record_fields.size(); ++k) {
@@ -238,15 +226,12 @@ void write_outputs(const std::filesystem::path& dir, const ParseResult& r,
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw WriteError(fmt::format("{}: cannot create directory: {}", dir.string(), ec.message()));
-  std::ostringstream imu;
-  write_imu_csv(imu, r);
-  write_file(dir / "imu.csv", imu.str());
-  std::ostringstream gps;
-  write_gps_csv(gps, r);
-  write_file(dir / "gps.csv", gps.str());
-  write_file(dir / "factory.json", factory_json(r));
-  write_file(dir / "poweron.json", poweron_json(r));
-  write_file(dir / "parse-report.json", report_json(r, options));
+  const auto text = [](std::string s) { return [s = std::move(s)](std::ostream& o) { o << s; }; };
+  write_file(dir / "imu.csv", [&](std::ostream& o) { write_imu_csv(o, r); });
+  write_file(dir / "gps.csv", [&](std::ostream& o) { write_gps_csv(o, r); });
+  write_file(dir / "factory.json", text(factory_json(r)));
+  write_file(dir / "poweron.json", text(poweron_json(r)));
+  write_file(dir / "parse-report.json", text(report_json(r, options)));
 }
 
 }  // namespace bbx::parse

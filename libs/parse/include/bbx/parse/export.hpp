@@ -1,13 +1,15 @@
 #pragma once
 // Writers of bbx-parse's output files (docs/bbx-parse.md): imu.csv, gps.csv, factory.json,
-// poweron.json, parse-report.json. Deterministic: the same ParseResult gives the same bytes. Every
-// file carries the input SHA-256 and the bbx version / git hash.
+// poweron.json, parse-report.json. Deterministic: the same ParseResult gives the same bytes. The
+// JSON files carry the input SHA-256 and the bbx version / git hash; the CSVs start with their
+// header (imu.csv: imu_csv.hpp).
 #include <filesystem>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 
 #include <bbx/parse/dump.hpp>
+#include <bbx/parse/imu_csv.hpp>  // write_imu_csv
 
 namespace bbx::parse {
 
@@ -15,7 +17,6 @@ struct ReportOptions {
   bool strict = false;   ///< recorded in parse-report.json (`strict`, `strict_ok`)
 };
 
-void write_imu_csv(std::ostream& out, const ParseResult& r);
 void write_gps_csv(std::ostream& out, const ParseResult& r);
 [[nodiscard]] std::string factory_json(const ParseResult& r);
 [[nodiscard]] std::string poweron_json(const ParseResult& r);

@@ -1,0 +1,182 @@
+// imu.csv: the writer against the plain formatters (fmt `{:.9g}` / `{:.6f}`), the reader's
+// strictness (every rejection names line and column) and the round trip writer -> reader.
+#include <bbx/parse/dump.hpp>
+#include <bbx/parse/imu_csv.hpp>
+
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "number_text.hpp"
+#include "test_paths.hpp"
+
+namespace bbx::parse {
+namespace {
+
+std::string g9(double v) { return fmt::format("{:.9g}", v); }
+std::string f6(double v) { return fmt::format("{:.6f}", v); }
+
+TEST(NumberText, G9CacheEqualsFmtForEveryRawCountAndScale) {
+  // Datasheet-like factors plus arbitrary ones; each raw count seen twice (miss, then hit) and
+  // once with another value for the same count (a calibrated sample).
+  for (const double k : {9.80665 / 16384, 9.80665 / 4096, 0.0174532925199 / 16.4, 0.15 * 1.19921875,
+                         1.0, 1e-300, 3.3e7}) {
+    detail::G9Cache cache;
+    for (int pass = 0; pass < 3; ++pass) {
+      for (int raw = -32768; raw <= 32767; raw += pass == 2 ? 7 : 1) {
+        const double v = pass == 2 ? raw * k * 1.0001 : raw * k;
+        std::string got;
+        cache.put(got, static_cast<std::int16_t>(raw), v);
+        ASSERT_EQ(got, g9(v)) << "k " << k << " raw " << raw;
+      }
+    }
+  }
+  detail::G9Cache cache;
+  for (const double v : {std::numeric_limits<double>::quiet_NaN(), -0.0,
+                         std::numeric_limits<double>::infinity(), -1.2345678912345e-305}) {
+    std::string got;
+    cache.put(got, 0, v);
+    EXPECT_EQ(got, g9(v));
+  }
+}
+
+TEST(NumberText, Fixed6EqualsFmt) {
+  std::mt19937_64 rng(11);
+  std::vector<double> values{0.0, -0.0, 1e-7, -1e-7, 0.0000005, 0.0000015, 1e9, -1e9, 999999999.999999,
+                             std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity()};
+  for (std::int64_t n = -300000; n <= 300000; n += 7) {
+    for (const std::int64_t period : {1000, 10000, 2500}) {
+      values.push_back(static_cast<double>(n) * static_cast<double>(period) / 1e6);
+    }
+  }
+  for (int i = 0; i < 100000; ++i) {
+    values.push_back(std::ldexp(static_cast<double>(rng() >> 11), -static_cast<int>(rng() % 80)) *
+                     (rng() % 2 ? 1 : -1));
+  }
+  for (const double v : values) {
+    std::string got;
+    detail::put_fixed6(got, v);
+    ASSERT_EQ(got, f6(v)) << v;
+  }
+}
+
+// Plain reference writer of one imu.csv row.
+std::string plain_row(const ImuSample& s) {
+  std::string r = fmt::format("{},{:.6f}", s.index, s.t_s);
+  for (const Eigen::Vector3d* v : {&s.accel_mps2, &s.gyro_rads, &s.mag_uT}) {
+    for (Eigen::Index a = 0; a < 3; ++a) fmt::format_to(std::back_inserter(r), ",{:.9g}", (*v)[a]);
+  }
+  for (const RawTriple* t : {&s.accel_raw, &s.gyro_raw, &s.mag_raw}) {
+    for (const std::int16_t c : t->xyz) r += fmt::format(",{}", c);
+  }
+  return r + fmt::format(",{},{},{}\n", s.flags, s.sram_address, s.line);
+}
+
+TEST(ImuCsv, WriterEqualsThePlainFormattersOnTheRigDumps) {
+  std::size_t rows = 0;
+  for (const char* name : {"dump-full.txt", "rig/simulation_1/dump.txt", "rig/rollover/dump.txt"}) {
+    const ParseResult r = parse_dump_file(test::testdata(name));
+    std::ostringstream out;
+    write_imu_csv(out, r);
+    std::string want(imu_csv_columns[0]);
+    for (std::size_t i = 1; i < imu_csv_columns.size(); ++i) {
+      want += ',';
+      want += imu_csv_columns[i];
+    }
+    want += "\n";
+    for (const ImuSample& s : r.imu.samples) want += plain_row(s);
+    ASSERT_EQ(out.str(), want) << name;
+    rows += r.imu.samples.size();
+  }
+  EXPECT_GT(rows, 10000u);
+}
+
+TEST(ImuCsv, RoundTripKeepsRawExactlyAndSiToNineDigits) {
+  const ParseResult r = parse_dump_file(test::testdata("rig/simulation_1/dump.txt"));
+  std::ostringstream out;
+  write_imu_csv(out, r);
+  const ImuCsvTable t = read_imu_csv(out.str(), "imu.csv");
+  ASSERT_EQ(t.samples.size(), r.imu.samples.size());
+  EXPECT_TRUE(t.has.t_s && t.has.accel_si && t.has.mag_raw && t.has.line);
+  for (std::size_t i = 0; i < t.samples.size(); ++i) {
+    const ImuSample& a = r.imu.samples[i];
+    const ImuSample& b = t.samples[i];
+    ASSERT_EQ(a.index, b.index);
+    ASSERT_EQ(a.accel_raw, b.accel_raw);
+    ASSERT_EQ(a.gyro_raw, b.gyro_raw);
+    ASSERT_EQ(a.mag_raw, b.mag_raw);
+    ASSERT_EQ(a.flags, b.flags);
+    ASSERT_EQ(a.line, b.line);
+    ASSERT_NEAR(a.t_s, b.t_s, 5e-7);
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      ASSERT_NEAR(a.accel_mps2[k], b.accel_mps2[k], 1e-8 * std::abs(a.accel_mps2[k]) + 1e-300);
+      ASSERT_NEAR(a.mag_uT[k], b.mag_uT[k], 1e-8 * std::abs(a.mag_uT[k]) + 1e-300);
+    }
+  }
+}
+
+TEST(ImuCsv, SubsetOfColumnsInAnyOrder) {
+  const ImuCsvTable t = read_imu_csv("gz_rads,t_s,gx_rads,gy_rads,comment\n0.5,1.25,0.1,0.2,x\r\n", "s");
+  ASSERT_EQ(t.samples.size(), 1u);
+  EXPECT_TRUE(t.has.gyro_si);
+  EXPECT_FALSE(t.has.accel_si);
+  EXPECT_EQ(t.samples[0].gyro_rads, Eigen::Vector3d(0.1, 0.2, 0.5));
+  EXPECT_EQ(t.samples[0].t_s, 1.25);
+  EXPECT_EQ(ImuCsvTable::csv_line(0), 2u);
+}
+
+struct Bad {
+  const char* what;
+  std::string text;
+  std::size_t line;
+  std::size_t column;
+  const char* says;
+};
+
+TEST(ImuCsv, ReaderRejectsWithLineAndColumn) {
+  const std::string h = "t_s,ax_mps2,ay_mps2,az_mps2\n";
+  const auto cat = [](std::string a, const std::string& b) { return a.append(b); };
+  const Bad cases[] = {
+      {"BOM", cat(cat("\xEF\xBB\xBF", h), "0,1,2,3\n"), 1, 1, "byte order mark"},
+      {"semicolons", "t_s;ax_mps2;ay_mps2;az_mps2\n0;1;2;3\n", 1, 0, "';'"},
+      {"tabs", "t_s\tax_mps2\tay_mps2\taz_mps2\n", 1, 0, "tabs"},
+      {"upper case", "t_s,AX_MPS2,ay_mps2,az_mps2\n0,1,2,3\n", 1, 2, "letter case"},
+      {"upper case unknown", "t_s,Speed\n0,1\n", 1, 2, "upper-case"},
+      {"duplicate", "t_s,ax_mps2,ay_mps2,az_mps2,t_s\n", 1, 5, "repeats column 1"},
+      {"comment first", cat("# bbx-parse 0.1\n", h), 1, 1, "first line"},
+      {"incomplete triple", "t_s,ax_mps2,ay_mps2\n", 1, 0, "az_mps2"},
+      {"short row", cat(h, "0,1,2,3\n0,1,2\n"), 3, 0, "3 cells"},
+      {"empty cell", cat(h, "0,,2,3\n"), 2, 2, "empty cell"},
+      {"not a number", cat(h, "0,1,2,x\n"), 2, 4, "not a decimal number"},
+      {"nan", cat(h, "nan,1,2,3\n"), 2, 1, "not a finite number"},
+      {"space", cat(h, "0, 1,2,3\n"), 2, 2, "not a decimal number"},
+      {"empty line", cat(h, "0,1,2,3\n\n0,1,2,3\n"), 3, 0, "empty line"},
+      {"quotes", cat(h, "\"0\",1,2,3\n"), 2, 1, "quoted"},
+      {"raw range", "ax_raw,ay_raw,az_raw\n1,2,40000\n", 2, 3, "-32768 .. 32767"},
+      {"no known column", "a,b\n1,2\n", 1, 0, "no imu.csv column"},
+      {"empty", "", 1, 0, "no header"},
+  };
+  for (const Bad& c : cases) {
+    SCOPED_TRACE(c.what);
+    try {
+      (void)read_imu_csv(c.text, "in.csv");
+      ADD_FAILURE() << "accepted";
+    } catch (const CsvError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_EQ(e.column(), c.column) << e.what();
+      EXPECT_NE(e.message().find(c.says), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fmt::format("in.csv:{}:{}:", c.line, c.column)),
+                std::string::npos);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bbx::parse
