@@ -155,3 +155,119 @@ TEST(GrammarDoc, DiagnosticKindsTable) {
 }
 
 }  // namespace
+
+namespace structure {
+
+using namespace bbx::parse;
+
+std::string unquote(const std::string& cell) {
+  return cell.size() >= 2 && cell.front() == '`' && cell.back() == '`'
+             ? cell.substr(1, cell.size() - 2)
+             : cell;
+}
+
+// The example dump of docs/dump-format.md section 10, one string per line.
+std::vector<std::string> example_lines() {
+  const std::string doc = test::read(test::source_dir() / "docs" / "dump-format.md");
+  const auto sec = doc.find("## 10. Example");
+  const auto b = doc.find("```\n", sec) + 4;
+  const auto e = doc.find("```", b);
+  std::vector<std::string> lines;
+  std::istringstream in(doc.substr(b, e - b));
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+TEST(GrammarDoc, StructureDamageTable) {
+  const std::vector<std::string> base = example_lines();
+  ASSERT_GT(base.size(), 20u);
+  {
+    std::string clean;
+    for (const auto& l : base) clean += l + "\n";
+    ASSERT_EQ(parse_dump(clean).error_count(), 0u) << "the section 10 example parses cleanly";
+  }
+  const auto rows = doc_table("structure", "/structure");
+  ASSERT_GE(rows.size(), 15u);
+  for (const Row& row : rows) {
+    ASSERT_EQ(row.size(), 4u);
+    const std::string line = unquote(row[0]);
+    const std::string where = row[1];
+    SCOPED_TRACE("'" + line + "' " + where);
+    std::vector<std::string> lines = base;
+    const auto index_of = [&](const std::string& prefix) {
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i].rfind(prefix, 0) == 0) return i;
+      }
+      ADD_FAILURE() << "no line " << prefix;
+      return std::size_t{0};
+    };
+    std::size_t at = 0;  // 0-based index of the inserted or replaced line
+    if (where == "after `m]#`") {
+      at = index_of("m]#") + 1;
+      lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), line);
+    } else if (where == "after `#[end]#`") {
+      at = index_of("#[end]#") + 1;
+      lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), line);
+    } else if (where == "after the first m record") {
+      at = index_of("0 0 ") + 1;
+      lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), line);
+    } else if (where.rfind("instead of ", 0) == 0) {
+      at = index_of(unquote(where.substr(11)));
+      lines[at] = line;
+    } else {
+      FAIL() << "unknown place " << where;
+    }
+    std::string dump;
+    for (const auto& l : lines) dump += l + "\n";
+    const ParseResult r = parse_dump(dump);
+    const std::size_t no = at + 1;
+    if (row[2] == "-") {
+      EXPECT_EQ(r.error_count(), 0u);
+      for (const Diagnostic& d : r.diagnostics) EXPECT_NE(d.line, no) << d.message;
+      continue;
+    }
+    bool found = false;
+    for (const Diagnostic& d : r.diagnostics) {
+      found = found || (d.line == no && to_string(d.kind) == row[2] &&
+                        to_string(d.severity) == row[3]);
+    }
+    EXPECT_TRUE(found) << "expected " << row[2] << " " << row[3] << " at line " << no;
+  }
+}
+
+TEST(GrammarDoc, LinesAfterTheEndMarkerAreConsole) {
+  std::string dump;
+  for (const auto& l : example_lines()) dump += l + "\n";
+  const ParseResult once = parse_dump(dump);
+  const ParseResult twice = parse_dump(dump + dump);
+  EXPECT_EQ(twice.error_count(), 0u);
+  EXPECT_EQ(twice.imu.samples.size(), once.imu.samples.size());
+  EXPECT_EQ(twice.counts.console, once.counts.console + once.counts.total_lines);
+}
+
+TEST(GrammarDoc, EveryLineOfADuplicateSectionIsReported) {
+  std::vector<std::string> lines = example_lines();
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i] == "#[m") begin = i;
+    if (lines[i].rfind("m]#", 0) == 0) end = i;
+  }
+  std::vector<std::string> dup(lines.begin() + static_cast<std::ptrdiff_t>(begin),
+                               lines.begin() + static_cast<std::ptrdiff_t>(end) + 1);
+  lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(end) + 1, dup.begin(), dup.end());
+  std::string dump;
+  for (const auto& l : lines) dump += l + "\n";
+  const ParseResult r = parse_dump(dump);
+  for (std::size_t k = 0; k < dup.size() - 1; ++k) {  // the begin line and every record line
+    const std::size_t no = end + 2 + k;
+    bool found = false;
+    for (const Diagnostic& d : r.diagnostics) {
+      found = found || (d.line == no && d.kind == DiagKind::duplicate_section &&
+                        d.severity == Severity::error);
+    }
+    EXPECT_TRUE(found) << "line " << no << ": " << lines[no - 1];
+  }
+}
+
+}  // namespace structure

@@ -40,6 +40,9 @@ std::string_view to_string(DiagKind kind) {
     case DiagKind::duplicate_sample: return "duplicate_sample";
     case DiagKind::missing_samples: return "missing_samples";
     case DiagKind::cross_check: return "cross_check";
+    case DiagKind::damaged_structure: return "damaged_structure";
+    case DiagKind::record_outside_section: return "record_outside_section";
+    case DiagKind::not_listed: return "not_listed";
   }
   return "unknown";
 }

@@ -1,14 +1,79 @@
 // Line framing and structural-line recognition (docs/dump-format.md sections 1 and 3).
 #include "framing.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include <fmt/format.h>
+
+#include <bbx/parse/grammar.hpp>
+
+#include "lex.hpp"
 
 namespace bbx::parse::detail {
 namespace {
 
 bool is_lower(char c) { return c >= 'a' && c <= 'z'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_hex(char c) { return is_digit(c) || (c >= 'A' && c <= 'F') || (c >= 'a' && c <= 'f'); }
+
+// Levenshtein distance of a and b is exactly 1.
+bool one_edit(std::string_view a, std::string_view b) {
+  if (a.size() > b.size()) std::swap(a, b);
+  if (a == b || b.size() - a.size() > 1) return false;
+  std::size_t i = 0;
+  while (i < a.size() && a[i] == b[i]) ++i;
+  return a.size() == b.size() ? a.substr(i + 1) == b.substr(i + 1) : a.substr(i) == b.substr(i + 1);
+}
+
+// What may follow `x]#` on an end line: nothing, " <count>" or " <count> *HHHH".
+bool end_line_rest(std::string_view r) {
+  if (r.empty()) return true;
+  if (r[0] != ' ') return false;
+  std::size_t i = 1;
+  while (i < r.size() && is_digit(r[i])) ++i;
+  if (i == 1) return false;
+  if (i == r.size()) return true;
+  return r.size() == i + 6 && r[i] == ' ' && r[i + 1] == '*' && is_hex(r[i + 2]) &&
+         is_hex(r[i + 3]) && is_hex(r[i + 4]) && is_hex(r[i + 5]);
+}
+
+// One edit inside the `x]#` prefix of an end line (edits after it leave a line that classify()
+// already calls an end line).
+bool near_end_line(std::string_view t) {
+  const auto at = [&](std::size_t i) { return i < t.size() ? t[i] : '\0'; };
+  const auto rest = [&](std::size_t from) { return end_line_rest(t.substr(std::min(from, t.size()))); };
+  const char c0 = at(0), c1 = at(1), c2 = at(2), c3 = at(3);
+  return (c1 == ']' && c2 == '#' && !is_lower(c0) && rest(3)) ||     // letter replaced
+         (is_lower(c0) && c1 != ']' && c2 == '#' && rest(3)) ||      // ']' replaced
+         (is_lower(c0) && c1 == ']' && c2 != '#' && rest(3)) ||      // '#' replaced
+         (c0 == ']' && c1 == '#' && rest(2)) ||                      // letter lost
+         (is_lower(c0) && c1 == '#' && rest(2)) ||                   // ']' lost
+         (is_lower(c0) && c1 == ']' && rest(2)) ||                   // '#' lost
+         (is_lower(c1) && c2 == ']' && c3 == '#' && rest(4)) ||      // byte before the letter
+         (is_lower(c0) && c2 == ']' && c3 == '#' && rest(4)) ||      // byte after the letter
+         (is_lower(c0) && c1 == ']' && c3 == '#' && rest(4));        // byte inside "]#"
+}
 
 }  // namespace
+
+std::string near_structural(std::string_view t) {
+  // Every structural line is at most 20 bytes ("x]# 4294967295 *HHHH") and starts with one of
+  // "#[" or "x]#": a one-edit neighbour is at most 21 bytes with '#', '[' or ']' in its first 4.
+  if (t.empty() || t.size() > 21 || t.substr(0, 4).find_first_of("#[]") == std::string_view::npos) {
+    return {};
+  }
+  const std::string version = fmt::format("#[bbx {}]#", dump_format_version);
+  for (const std::string_view fixed : {std::string_view("#[end]#"), std::string_view(version)}) {
+    if (one_edit(t, fixed)) return std::string(fixed);
+  }
+  for (char c = 'a'; c <= 'z'; ++c) {
+    const char begin[3] = {'#', '[', c};
+    if (one_edit(t, std::string_view(begin, 3))) return std::string(begin, 3);
+  }
+  if (near_end_line(t)) return "x]# <count> *HHHH";
+  return {};
+}
 
 LineKind classify(std::string_view t) noexcept {
   if (t.empty()) return LineKind::blank;
@@ -18,6 +83,31 @@ LineKind classify(std::string_view t) noexcept {
   if (t.size() == 3 && t[0] == '#' && t[1] == '[' && is_lower(t[2])) return LineKind::begin;
   if (t.size() >= 3 && is_lower(t[0]) && t[1] == ']' && t[2] == '#') return LineKind::end_line;
   return LineKind::other;
+}
+
+bool report_damaged_structure(std::string_view t, std::size_t no, std::string section,
+                              Diags& diags) {
+  const std::string form = near_structural(t);
+  if (form.empty()) return false;
+  diags.add(Severity::error, DiagKind::damaged_structure, no, std::move(section), "",
+            fmt::format("'{}' is one byte edit away from the structural line '{}': damaged "
+                        "structure (the line is not used)",
+                        t, form));
+  return true;
+}
+
+void check_console_line(std::string_view t, std::size_t no, Diags& diags) {
+  if (report_damaged_structure(t, no, "", diags)) return;
+  if (split_checksum(t).status == CrcStatus::ok) {
+    diags.add(Severity::error, DiagKind::record_outside_section, no, "", "",
+              "a line with a valid record checksum outside any section: its section's begin "
+              "line is missing or damaged (the line is not used)");
+    return;
+  }
+  if (!all_printable(t)) {
+    diags.add(Severity::warning, DiagKind::binary_bytes, no, "", "",
+              fmt::format("console text with non-printable bytes ({})", describe_byte(t)));
+  }
 }
 
 std::string describe_byte(std::string_view t) {

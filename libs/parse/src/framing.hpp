@@ -6,12 +6,27 @@
 #include <string>
 #include <string_view>
 
+#include "parse_state.hpp"
+
 namespace bbx::parse::detail {
 
 enum class LineKind { blank, version, begin, end_marker, end_line, other };
 
 /// Kind of a line (terminator removed). Data lines are recognised by their first bytes only.
 [[nodiscard]] LineKind classify(std::string_view line) noexcept;
+
+/// If `line` (not itself structural) is one edit (insertion, deletion or substitution of one byte,
+/// e.g. a flipped case or a trailing space) away from a structural line, that structural line's
+/// form ("#[m", "m]# <count> *HHHH", "#[end]#", "#[bbx 1]#"); else "".
+[[nodiscard]] std::string near_structural(std::string_view line);
+
+/// Reports `line` as damaged_structure (error) if near_structural finds a form; returns whether.
+bool report_damaged_structure(std::string_view line, std::size_t line_no, std::string section,
+                              Diags& diags);
+
+/// Checks a console line (outside any section, before #[end]#): damaged structure, a valid record
+/// checksum (record_outside_section, error), non-printable bytes (binary_bytes, warning).
+void check_console_line(std::string_view line, std::size_t line_no, Diags& diags);
 
 /// "byte 0xHH at column N" for the first non-printable byte, "no bad byte" if none.
 [[nodiscard]] std::string describe_byte(std::string_view line);

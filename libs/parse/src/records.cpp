@@ -56,13 +56,19 @@ SectionCount& Counts::of(SectionId s) {
   return const_cast<SectionCount&>(static_cast<const Counts&>(*this).of(s));
 }
 
+namespace {
+std::size_t listed(const std::vector<Diagnostic>& d, Severity sev) {
+  return static_cast<std::size_t>(std::count_if(d.begin(), d.end(), [sev](const Diagnostic& x) {
+    return x.severity == sev && x.kind != DiagKind::not_listed;
+  }));
+}
+}  // namespace
+
 std::size_t ParseResult::error_count() const {
-  return static_cast<std::size_t>(std::count_if(
-      diagnostics.begin(), diagnostics.end(),
-      [](const Diagnostic& d) { return d.severity == Severity::error; }));
+  return listed(diagnostics, Severity::error) + unlisted_errors;
 }
 std::size_t ParseResult::warning_count() const {
-  return diagnostics.size() - error_count();
+  return listed(diagnostics, Severity::warning) + unlisted_warnings;
 }
 
 }  // namespace bbx::parse

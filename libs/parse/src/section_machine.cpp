@@ -33,7 +33,7 @@ bool is_lower(char c) { return c >= 'a' && c <= 'z'; }
 
 class Parser {
  public:
-  Parser(std::string_view input, ParseResult& r) : in_(input), r_(r), diags_(r.diagnostics) {}
+  Parser(std::string_view input, ParseResult& r) : in_(input), r_(r), diags_(r) {}
 
   void run() {
     r_.factory.spec = factory_fields;
@@ -93,6 +93,7 @@ class Parser {
     }
     r_.version_line_seen = version_seen_;
     r_.end_marker_seen = end_seen_;
+    diags_.finish();
     std::stable_sort(r_.diagnostics.begin(), r_.diagnostics.end(),
                      [](const Diagnostic& a, const Diagnostic& b) {
                        constexpr std::size_t last = std::numeric_limits<std::size_t>::max();
@@ -102,6 +103,10 @@ class Parser {
 
   void line(std::string_view t, std::size_t no) {
     ++r_.counts.total_lines;
+    if (end_seen_ && !open_ && unknown_ == 0) {  // after #[end]#: console text (section 3)
+      ++r_.counts.console;
+      return;
+    }
     const LineKind kind = detail::classify(t);
     const bool interrupts =
         kind == LineKind::version || kind == LineKind::begin || kind == LineKind::end_marker;
@@ -183,10 +188,11 @@ class Parser {
       return;
     }
     ++r_.counts.console;
-    if (!detail::all_printable(t)) {
-      diag(Severity::warning, DiagKind::binary_bytes, no, "", "",
-           fmt::format("console text with non-printable bytes ({})", detail::describe_byte(t)));
-    }
+    detail::check_console_line(t, no, diags_);
+  }
+
+  bool damaged_structure(std::string_view t, std::size_t no) {
+    return detail::report_damaged_structure(t, no, open_ ? sname(*open_) : "", diags_);
   }
 
   void version_line(std::string_view t, std::size_t no) {
@@ -227,7 +233,6 @@ class Parser {
     progress_ = {};
     if (seen_[sidx(s)]) {
       open_dup_ = true;
-      dup_lines_ = 0;
       diag(Severity::error, DiagKind::duplicate_section, no, sname(s), "",
            fmt::format("section {} appears again (first at line {}): all its lines are rejected",
                        section_letter(s), seen_line_[sidx(s)]));
@@ -290,11 +295,6 @@ class Parser {
     open_.reset();
     if (open_dup_) {
       open_dup_ = false;
-      if (dup_lines_ > 0) {
-        diag(Severity::error, DiagKind::duplicate_section, no, sname(s), "",
-             fmt::format("{} line(s) of the duplicate section {} (lines {} .. {}) rejected",
-                         dup_lines_, section_letter(s), open_line_ + 1, no - 1));
-      }
       return;
     }
     if (declared && *declared != c.lines) {
@@ -323,7 +323,14 @@ class Parser {
     ++c.lines;
     if (open_dup_) {
       ++c.rejected;
-      ++dup_lines_;
+      diag(Severity::error, DiagKind::duplicate_section, no, sname(s), "",
+           fmt::format("line of the duplicate section {} opened at line {} (first at line {}): "
+                       "rejected",
+                       section_letter(s), open_line_, seen_line_[sidx(s)]));
+      return;
+    }
+    if (damaged_structure(t, no)) {
+      ++c.rejected;
       return;
     }
     const auto payload = detail::check_record_line(t, no, s, diags_);
@@ -359,7 +366,6 @@ class Parser {
   detail::Diags diags_;
   std::optional<SectionId> open_;
   bool open_dup_ = false;
-  std::size_t dup_lines_ = 0;
   char unknown_ = 0;  ///< letter of an open unknown section, 0 if none
   std::size_t open_line_ = 0;
   detail::SectionProgress progress_;

@@ -42,8 +42,15 @@ enum class DiagKind {
   duplicate_sample,
   missing_samples,
   cross_check,
+  damaged_structure,
+  record_outside_section,
+  not_listed,
 };
-inline constexpr std::size_t diag_kind_count = static_cast<std::size_t>(DiagKind::cross_check) + 1;
+inline constexpr std::size_t diag_kind_count = static_cast<std::size_t>(DiagKind::not_listed) + 1;
+
+/// At most this many diagnostics are listed one by one; the rest are counted per kind and
+/// severity in one `not_listed` diagnostic each (docs/dump-format.md section 9).
+inline constexpr std::size_t max_listed_diagnostics = 10000;
 
 /// snake_case name of a kind, as in the doc table and parse-report.json.
 [[nodiscard]] std::string_view to_string(DiagKind kind);

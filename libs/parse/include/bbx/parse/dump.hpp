@@ -50,7 +50,12 @@ struct ParseResult {
   ImuLog imu;                          ///< section m
   GpsLog gps;                          ///< section g
   Counts counts;
-  std::vector<Diagnostic> diagnostics; ///< in input order (whole-input ones last)
+  std::vector<Diagnostic> diagnostics; ///< in input order (whole-input ones last); at most
+                                       ///< max_listed_diagnostics, then one not_listed per kind
+  std::size_t unlisted_errors = 0;     ///< errors beyond the listing cap (counted, not listed)
+  std::size_t unlisted_warnings = 0;
+
+  /// All errors / warnings found, listed or not (not_listed summaries excluded).
 
   [[nodiscard]] std::size_t error_count() const;
   [[nodiscard]] std::size_t warning_count() const;
