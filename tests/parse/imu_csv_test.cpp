@@ -68,12 +68,12 @@ TEST(NumberText, Fixed6EqualsFmt) {
 }
 
 // Plain reference writer of one imu.csv row.
-std::string plain_row(const ImuSample& s) {
+std::string plain_row(const imu::ImuSample& s) {
   std::string r = fmt::format("{},{:.6f}", s.index, s.t_s);
   for (const Eigen::Vector3d* v : {&s.accel_mps2, &s.gyro_rads, &s.mag_uT}) {
     for (Eigen::Index a = 0; a < 3; ++a) fmt::format_to(std::back_inserter(r), ",{:.9g}", (*v)[a]);
   }
-  for (const RawTriple* t : {&s.accel_raw, &s.gyro_raw, &s.mag_raw}) {
+  for (const imu::RawTriple* t : {&s.accel_raw, &s.gyro_raw, &s.mag_raw}) {
     for (const std::int16_t c : t->xyz) r += fmt::format(",{}", c);
   }
   return r + fmt::format(",{},{},{}\n", s.flags, s.sram_address, s.line);
@@ -91,7 +91,7 @@ TEST(ImuCsv, WriterEqualsThePlainFormattersOnTheRigDumps) {
       want += imu_csv_columns[i];
     }
     want += "\n";
-    for (const ImuSample& s : r.imu.samples) want += plain_row(s);
+    for (const imu::ImuSample& s : r.imu.samples) want += plain_row(s);
     ASSERT_EQ(out.str(), want) << name;
     rows += r.imu.samples.size();
   }
@@ -106,8 +106,8 @@ TEST(ImuCsv, RoundTripKeepsRawExactlyAndSiToNineDigits) {
   ASSERT_EQ(t.samples.size(), r.imu.samples.size());
   EXPECT_TRUE(t.has.t_s && t.has.accel_si && t.has.mag_raw && t.has.line);
   for (std::size_t i = 0; i < t.samples.size(); ++i) {
-    const ImuSample& a = r.imu.samples[i];
-    const ImuSample& b = t.samples[i];
+    const imu::ImuSample& a = r.imu.samples[i];
+    const imu::ImuSample& b = t.samples[i];
     ASSERT_EQ(a.index, b.index);
     ASSERT_EQ(a.accel_raw, b.accel_raw);
     ASSERT_EQ(a.gyro_raw, b.gyro_raw);

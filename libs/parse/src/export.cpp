@@ -191,7 +191,7 @@ std::string report_json(const ParseResult& r, const ReportOptions& options) {
   imu["missing_samples"] = r.imu.missing_samples;
   imu["trigger_address"] = opt_json(r.imu.trigger_address);
   if (r.imu.trigger_sample) {
-    const ImuSample& t = r.imu.samples[*r.imu.trigger_sample];
+    const imu::ImuSample& t = r.imu.samples[*r.imu.trigger_sample];
     imu["trigger_sample"] = {{"row", *r.imu.trigger_sample}, {"index", t.index}, {"line", t.line}};
   } else {
     imu["trigger_sample"] = nullptr;

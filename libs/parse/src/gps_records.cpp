@@ -34,7 +34,7 @@ bool decode_gps_record(std::string_view p, std::size_t no, bool checked,
     r.text[k] = t == "-" ? std::string() : std::string(t);
   }
   r.line = no;
-  r.flags = checked ? 0u : static_cast<std::uint32_t>(flag_no_checksum);
+  r.flags = checked ? 0u : static_cast<std::uint32_t>(imu::flag_no_checksum);
   return true;
 }
 

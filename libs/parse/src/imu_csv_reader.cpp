@@ -184,7 +184,7 @@ class Reader {
     return s;
   }
 
-  void row(std::string_view line, std::size_t no, ImuSample& s) {
+  void row(std::string_view line, std::size_t no, imu::ImuSample& s) {
     if (line.empty()) fail(no, 0, "empty line (every line after the header is a sample row)");
     split(line, no);
     if (cells_.size() != ncells_) {
@@ -200,7 +200,7 @@ class Reader {
     triple(has_.accel_si, c_ax, s.accel_mps2);
     triple(has_.gyro_si, c_gx, s.gyro_rads);
     triple(has_.mag_si, c_mx, s.mag_uT);
-    const auto raw = [&](bool on, Col first, RawTriple& v) {
+    const auto raw = [&](bool on, Col first, imu::RawTriple& v) {
       if (!on) return;
       for (std::size_t a = 0; a < 3; ++a) {
         v.xyz[a] = static_cast<std::int16_t>(integer(first + a, no, -32768, 32767));

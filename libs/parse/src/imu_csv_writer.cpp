@@ -13,7 +13,7 @@ ImuCsvColumns ImuCsvColumns::all() {
   return ImuCsvColumns{true, true, true, true, true, true, true, true, true, true, true};
 }
 
-void write_imu_csv(std::ostream& out, std::span<const ImuSample> samples,
+void write_imu_csv(std::ostream& out, std::span<const imu::ImuSample> samples,
                    const ImuCsvColumns& c) {
   std::string buf;
   constexpr std::size_t block = std::size_t{1} << 20;
@@ -42,14 +42,14 @@ void write_imu_csv(std::ostream& out, std::span<const ImuSample> samples,
     sep();
     detail::put_int(buf, v);
   };
-  for (const ImuSample& s : samples) {
+  for (const imu::ImuSample& s : samples) {
     lead = true;
     if (c.index) put_int(s.index);
     if (c.t_s) {
       sep();
       detail::put_fixed6(buf, s.t_s);
     }
-    const std::array<std::pair<const Eigen::Vector3d*, const RawTriple*>, 3> si{
+    const std::array<std::pair<const Eigen::Vector3d*, const imu::RawTriple*>, 3> si{
         {{&s.accel_mps2, &s.accel_raw}, {&s.gyro_rads, &s.gyro_raw}, {&s.mag_uT, &s.mag_raw}}};
     const std::array<bool, 3> si_on{c.accel_si, c.gyro_si, c.mag_si};
     for (std::size_t g = 0; g < 3; ++g) {

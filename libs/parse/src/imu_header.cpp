@@ -1,7 +1,7 @@
 // The m header -> datasheet scales, time base, ring and trigger (docs/dump-format.md 6.1).
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
 
 #include "section_logs.hpp"
 
@@ -22,22 +22,29 @@ ImuHeaderInfo read_imu_header(ImuLog& L, Diags& diags) {
               std::move(msg));
   };
   ImuHeaderInfo info;
+  // Header values are range-checked by their grammar types (u8 ASA, small codes), so the casts
+  // keep them; an invalid code is reported here and gives NaN SI values (imu::scales_from_codes).
   if (const auto a = h.integer("accel_fs_code")) {
-    info.accel_lsb_per_g = accel_lsb_per_g(static_cast<int>(*a));
-    if (!info.accel_lsb_per_g) bad("accel_fs_code", fmt::format("accel_fs_code {} not in 0..3", *a));
+    info.codes.accel_fs_code = static_cast<int>(*a);
+    if (!imu::accel_lsb_per_g(static_cast<int>(*a))) {
+      bad("accel_fs_code", fmt::format("accel_fs_code {} not in 0..3", *a));
+    }
   }
   if (const auto g = h.integer("gyro_fs_code")) {
-    info.gyro_lsb_per_dps = gyro_lsb_per_dps(static_cast<int>(*g));
-    if (!info.gyro_lsb_per_dps) bad("gyro_fs_code", fmt::format("gyro_fs_code {} not in 0..3", *g));
+    info.codes.gyro_fs_code = static_cast<int>(*g);
+    if (!imu::gyro_lsb_per_dps(static_cast<int>(*g))) {
+      bad("gyro_fs_code", fmt::format("gyro_fs_code {} not in 0..3", *g));
+    }
   }
   if (const auto bits = h.integer("mag_bits")) {
-    info.mag_uT_per_lsb = mag_uT_per_lsb(static_cast<int>(*bits));
-    info.mag_max_abs_counts = mag_max_abs_counts(static_cast<int>(*bits));
-    if (!info.mag_uT_per_lsb) bad("mag_bits", fmt::format("mag_bits {} is neither 14 nor 16", *bits));
+    info.codes.mag_output_bits = static_cast<int>(*bits);
+    if (!imu::mag_uT_per_lsb(static_cast<int>(*bits))) {
+      bad("mag_bits", fmt::format("mag_bits {} is neither 14 nor 16", *bits));
+    }
   }
   const std::array<const char*, 3> asa_names{"asa_x", "asa_y", "asa_z"};
   for (std::size_t k = 0; k < 3; ++k) {
-    if (const auto a = h.integer(asa_names[k])) info.asa[k] = static_cast<std::uint8_t>(*a);
+    if (const auto a = h.integer(asa_names[k])) info.codes.mag_asa[k] = static_cast<std::uint8_t>(*a);
   }
   if (const auto period = h.integer("sample_period_us")) {
     if (*period <= 0) {

@@ -29,8 +29,8 @@ bool imu_fields_fast(std::string_view p, const char* limit,
 namespace {
 
 void push_imu(const std::array<std::int64_t, imu_fields>& v, std::size_t no, bool checked,
-              std::vector<ImuSample>& out) {
-  ImuSample& r = out.emplace_back();
+              std::vector<imu::ImuSample>& out) {
+  imu::ImuSample& r = out.emplace_back();
   r.index = static_cast<std::uint32_t>(v[0]);
   r.sram_address = static_cast<std::uint32_t>(v[1]);
   for (std::size_t a = 0; a < 3; ++a) {
@@ -39,13 +39,13 @@ void push_imu(const std::array<std::int64_t, imu_fields>& v, std::size_t no, boo
     r.mag_raw.xyz[a] = static_cast<std::int16_t>(v[8 + a]);
   }
   r.line = no;
-  r.flags = checked ? 0u : static_cast<std::uint32_t>(flag_no_checksum);
+  r.flags = checked ? 0u : static_cast<std::uint32_t>(imu::flag_no_checksum);
 }
 
 }  // namespace
 
 bool decode_imu_record(std::string_view p, const char* limit, std::size_t no, bool checked,
-                       SectionProgress& progress, std::vector<ImuSample>& out, Diags& diags) {
+                       SectionProgress& progress, std::vector<imu::ImuSample>& out, Diags& diags) {
   std::array<std::int64_t, imu_fields> v{};
   if (!imu_fields_fast(p, limit, v)) {
     std::array<std::string_view, imu_fields> tok;

@@ -26,7 +26,7 @@ bool decode_named_field(NamedRecord& rec, SectionId s, std::string_view payload,
 /// m sample record (imu_record_fields) appended to `out` as raw counts; SI values are filled in
 /// later (imu_log.cpp). `limit` is the end of the whole input (the fast path may read up to it).
 bool decode_imu_record(std::string_view payload, const char* limit, std::size_t line, bool checked,
-                       SectionProgress& progress, std::vector<ImuSample>& out, Diags& diags);
+                       SectionProgress& progress, std::vector<imu::ImuSample>& out, Diags& diags);
 
 inline constexpr std::size_t imu_fields = imu_record_fields.size();
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include <bbx/imu/decode.hpp>
 #include <bbx/parse/dump.hpp>
 
 #include "parse_state.hpp"
@@ -15,13 +16,9 @@
 
 namespace bbx::parse::detail {
 
-/// What the m header says about the samples. Unknown scales stay nullopt (t_s / SI become NaN).
+/// What the m header says about the samples. Unknown codes stay nullopt (SI values become NaN).
 struct ImuHeaderInfo {
-  std::optional<double> accel_lsb_per_g;
-  std::optional<double> gyro_lsb_per_dps;
-  std::optional<double> mag_uT_per_lsb;
-  std::optional<int> mag_max_abs_counts;
-  std::array<std::optional<std::uint8_t>, 3> asa;  ///< fuse-ROM ASA bytes x, y, z
+  imu::ScaleCodes codes;                           ///< full-scale codes, mag bits, ASA bytes
   std::optional<std::int64_t> sample_period_us;    ///< positive, else nullopt
   std::optional<std::int64_t> trigger_position;    ///< chronological ring position of the trigger
 };
@@ -32,7 +29,7 @@ struct ImuHeaderInfo {
 
 /// Places the parsed m records on the ring, converts them to SI and stores them in r.imu.
 /// `end_line` is the section's end line (0 if unclosed). Returns the trigger's ring position.
-std::optional<std::int64_t> finish_imu(ParseResult& r, std::vector<ImuSample> records,
+std::optional<std::int64_t> finish_imu(ParseResult& r, std::vector<imu::ImuSample> records,
                                        std::size_t end_line, Diags& diags);
 
 /// Places the g records, decodes their NMEA text and puts them on the IMU time base.

@@ -242,7 +242,7 @@ class Parser {
     if (s == SectionId::m) {
       // A sample line is at least ~24 bytes; most are ~60: reserve once for the common case.
       imu_.reserve((in_.size() - std::min(in_.size(), line_offset_)) / 48);
-      detail::advise_huge_pages(imu_.data(), imu_.capacity() * sizeof(ImuSample));
+      detail::advise_huge_pages(imu_.data(), imu_.capacity() * sizeof(imu::ImuSample));
     }
     seen_[sidx(s)] = true;
     seen_line_[sidx(s)] = no;
@@ -378,7 +378,7 @@ class Parser {
   bool end_seen_ = false;
   std::size_t end_line_ = 0;
   std::size_t line_offset_ = 0;
-  std::vector<ImuSample> imu_;
+  std::vector<imu::ImuSample> imu_;
   std::vector<GpsRecord> gps_;
 };
 

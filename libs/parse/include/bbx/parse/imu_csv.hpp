@@ -13,7 +13,7 @@
 #include <vector>
 
 #include <bbx/parse/dump.hpp>
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 
 namespace bbx::parse {
 
@@ -56,9 +56,9 @@ struct ImuCsvColumns {
 
 struct ImuCsvTable {
   ImuCsvColumns has;
-  /// One sample per data row, in file order. Absent columns keep ImuSample's defaults (t_s 0);
-  /// ImuSample::line is the `line` column (the dump line), 0 if absent.
-  std::vector<ImuSample> samples;
+  /// One sample per data row, in file order. Absent columns keep imu::ImuSample's defaults (t_s 0);
+  /// imu::ImuSample::line is the `line` column (the dump line), 0 if absent.
+  std::vector<imu::ImuSample> samples;
   /// CSV line of samples[i] is i + 2 (the header is line 1; every later line is a row).
   [[nodiscard]] static std::size_t csv_line(std::size_t row) { return row + 2; }
 };
@@ -73,7 +73,7 @@ struct ImuCsvTable {
 
 /// Writes the given columns of `samples` (header first). Numbers: t_s with 6 decimals, SI values
 /// with 9 significant digits (fmt `{:.6f}` / `{:.9g}`, exactly), integers in decimal.
-void write_imu_csv(std::ostream& out, std::span<const ImuSample> samples,
+void write_imu_csv(std::ostream& out, std::span<const imu::ImuSample> samples,
                    const ImuCsvColumns& columns = ImuCsvColumns::all());
 
 /// bbx-parse's imu.csv of a parse result: every column of r.imu.samples.
