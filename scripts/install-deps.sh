@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libcli11-dev libfmt-dev libceres-dev libgtest-dev libgmock-dev
-  nlohmann-json3-dev libssl-dev libbenchmark-dev
+  nlohmann-json3-dev libssl-dev libbenchmark-dev libmatio-dev
   clang libclang-rt-14-dev
   gcc-avr avr-libc arduino-core-avr libsimavr-dev libelf-dev
 )

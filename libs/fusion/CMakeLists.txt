@@ -1,10 +1,15 @@
-# bbx::fusion: axis alignment, Madgwick IMU/MARG filter, Euler conversion, e-compass init.
+# bbx::fusion: axis alignment, Madgwick IMU/MARG, Mahony and bbx filters, Euler conversion, e-compass init.
 add_library(bbx_fusion
+  src/bbx_ahrs.cpp
+  src/bbx_ahrs_params.cpp
   src/ecompass.cpp
   src/euler.cpp
+  src/filter_runs.cpp
   src/fixed_format.cpp
   src/fuse.cpp
   src/madgwick.cpp
+  src/mag_disturbance.cpp
+  src/mahony.cpp
   src/orientation_csv.cpp
   src/remap.cpp
   src/sample_period.cpp

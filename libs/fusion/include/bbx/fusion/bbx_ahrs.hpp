@@ -1,0 +1,146 @@
+#pragma once
+// bbx's own attitude filter ("bbx", docs/fusion.md "The bbx filter"): a complementary filter
+// whose gravity and heading corrections are decoupled, with gyro-bias estimation at rest and in
+// motion, accelerometer gating and magnetic-disturbance rejection. Designed from the ideas of
+// Laidig & Seel 2023 (VQF: decoupled inclination/heading corrections, rest detection, magnetic
+// disturbance detection by field norm and dip), Mahony et al. 2008 (integral bias feedback of the
+// correction, eq. 13) and Madgwick et al. 2020 (acceleration and magnetic rejection with a
+// bounded recovery); the equations are written out in docs/fusion.md, not taken from any code.
+//
+//  - tilt: the accelerometer, rotated into the earth frame, is compared with "up"; the estimate
+//    is rotated about a horizontal axis only, at rate (error angle) / tilt_tau_s.
+//  - heading: the horizontal part of the magnetometer, in the earth frame, is compared with
+//    magnetic north; the estimate is rotated about the vertical only, so the magnetometer never
+//    tilts the attitude.
+//  - bias: at rest, a low-pass of the gyro; in motion, the integral of the corrections (only the
+//    axes each sensor observes: horizontal from the accelerometer, vertical from the magnetometer).
+//
+// Split as Params (tuning, rate independent) / Coeffs (derived once for a sample period) /
+// State (everything that evolves; restorable). The quaternion is nwu_from_f as Madgwick's
+// (docs/conventions.md "Quaternions"). Accelerometer in m/s^2, magnetometer in uT (the gates are
+// physical), gyro in rad/s, all in frame F.
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include <bbx/fusion/mag_disturbance.hpp>
+
+namespace bbx::fusion {
+
+struct BbxAhrsParams {
+  /// Time constant of the inclination correction [s], (0.01, 1000]: the accelerometer is
+  /// low-passed in the gyro's quasi-inertial frame by two first-order stages of tilt_tau_s / 2
+  /// each. Longer: linear acceleration is averaged out over more time (less tilt error in
+  /// motion), gyro errors persist longer.
+  double tilt_tau_s = 4.0;
+  /// Time constant of the heading correction [s], (0.01, 1000]. Longer: magnetic noise and
+  /// short disturbances matter less, gyro heading drift is corrected more slowly.
+  double heading_tau_s = 15.0;
+  /// Largest heading correction rate [deg/s], (0, 180]. Bounds what one wrong field can do to
+  /// the heading in a given time.
+  double heading_max_rate_dps = 2.0;
+
+  /// Accelerometer gate [m/s^2], 0 (off) or (0, 1000]: samples with | |a| - g | above this do
+  /// not enter the low-pass. Off by default: the low-pass relies on the linear acceleration
+  /// averaging to zero, and dropping the large samples leaves a biased subset (BROAD fast
+  /// translation: 0.9 deg total RMSE without a gate, 27 deg with a 50 m/s^2 gate).
+  double accel_gate_mps2 = 0.0;
+  /// Nominal gravity [m/s^2], [9.7, 9.9]: the gate's reference.
+  double gravity_mps2 = 9.80665;
+
+  /// Rest detection: |gyro| below this [deg/s], (0, 90] ...
+  double rest_gyro_dps = 2.0;
+  /// ... and |accel - low-passed accel| below this [m/s^2], (0, 10] (low-pass time constant
+  /// rest_lp_tau_s [s], (0, 10]) ...
+  double rest_accel_mps2 = 0.5;
+  double rest_lp_tau_s = 0.5;
+  /// ... for at least this long [s], [0, 60]: then the device is at rest.
+  double rest_min_s = 1.5;
+  /// Time constant of the gyro-bias low-pass at rest [s], (0.01, 1000]. At the start of each
+  /// rest the estimate is the running mean, so a short rest already gives a usable bias.
+  double rest_bias_tau_s = 3.0;
+  /// Time constant with which the bias follows the corrections in motion [s], (1, 1e6] or 0 to
+  /// estimate the bias only at rest. Shorter: faster bias tracking, more bias noise from
+  /// accelerations and field errors.
+  double motion_bias_tau_s = 300.0;
+  /// Largest bias estimate per axis [deg/s], (0, 90]: the plausibility limit of the estimate.
+  double bias_max_dps = 2.0;
+
+  /// Time constant of the magnetometer low-pass in frame i [s], (0, 100]: averages sensor
+  /// noise before the disturbance tests and the heading correction; longer delays detection.
+  double mag_lp_tau_s = 1.0;
+  /// Magnetic disturbance detection (norm and dip against a learned reference).
+  MagDisturbanceParams mag;
+  /// After this long rejected [s], (0, 1e6], heading corrections resume with
+  /// heading_max_rate_dps * mag_rejected_rate_factor, so the heading is bounded even if the
+  /// reference is wrong.
+  double mag_max_reject_s = 60.0;
+  /// See mag_max_reject_s [-], [0, 1].
+  double mag_rejected_rate_factor = 0.1;
+
+  [[nodiscard]] std::vector<std::string> validate() const;
+};
+
+struct BbxAhrsCoeffs {
+  double dt_s = 0.01;
+  BbxAhrsParams p;
+};
+
+/// Throws std::invalid_argument listing every reason if params or sample period are unusable.
+[[nodiscard]] BbxAhrsCoeffs make_bbx_ahrs_coeffs(const BbxAhrsParams& params,
+                                                 double sample_period_s);
+
+struct BbxAhrsState {
+  /// The output: nwu_from_i * i_from_f.
+  Eigen::Quaterniond nwu_from_f = Eigen::Quaterniond::Identity();
+  /// Strapdown integration of the bias-corrected gyro alone (frame i: quasi-inertial, drifts
+  /// only with the residual bias) ...
+  Eigen::Quaterniond i_from_f = Eigen::Quaterniond::Identity();
+  /// ... and the accumulated inclination and heading corrections.
+  Eigen::Quaterniond nwu_from_i = Eigen::Quaterniond::Identity();
+  /// false: the first update (t_s == 0) sets the attitude from accel (+ mag); true: from nwu_from_f.
+  bool initialised = false;
+  Eigen::Vector3d gyro_bias_rads = Eigen::Vector3d::Zero();
+  /// Specific force in frame i, low-passed twice (critically damped second order).
+  Eigen::Vector3d accel_i_lp1_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_i_lp2_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_lp_mps2 = Eigen::Vector3d::Zero();  ///< in F, for rest detection
+  Eigen::Vector3d mag_i_lp_uT = Eigen::Vector3d::Zero();     ///< field in frame i, low-passed
+  double still_s = 0.0;  ///< how long the rest conditions have held
+  double rest_s = 0.0;   ///< time spent at rest in the current rest (after rest_min_s)
+  double t_s = 0.0;      ///< time since initialisation
+  MagReference mag;
+};
+
+/// What one update did, for diagnostics and tests.
+struct BbxAhrsStep {
+  bool accel_used = false;
+  bool mag_used = false;
+  bool at_rest = false;
+};
+
+class BbxAhrs {
+ public:
+  explicit BbxAhrs(const BbxAhrsParams& params, double sample_period_s,
+                   const BbxAhrsState& initial = {});
+
+  /// One step with gyro [rad/s], accel [m/s^2] and, if use_mag, mag [uT] (frame F).
+  BbxAhrsStep update(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2,
+                     const Eigen::Vector3d& mag_uT, bool use_mag);
+
+  [[nodiscard]] const BbxAhrsState& state() const { return state_; }
+  void set_state(const BbxAhrsState& state) { state_ = state; }
+  [[nodiscard]] const BbxAhrsCoeffs& coeffs() const { return coeffs_; }
+
+ private:
+  void initialise(const Eigen::Vector3d& accel, const Eigen::Vector3d& mag, bool use_mag);
+  bool update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2);
+  bool correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest);
+  bool correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest);
+
+  BbxAhrsCoeffs coeffs_;
+  BbxAhrsState state_;
+};
+
+}  // namespace bbx::fusion

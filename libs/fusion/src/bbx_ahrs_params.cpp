@@ -1,0 +1,53 @@
+#include <bbx/fusion/bbx_ahrs.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace bbx::fusion {
+namespace {
+
+// Appends a reason unless v is finite and in (lo, hi] (or [lo, hi] with closed_low).
+void check(std::vector<std::string>& r, const char* name, double v, double lo, double hi,
+           bool closed_low = false) {
+  const bool ok = std::isfinite(v) && (closed_low ? v >= lo : v > lo) && v <= hi;
+  if (!ok) r.push_back(fmt::format("{} = {}: must be in {}{}, {}]", name, v, closed_low ? "[" : "(", lo, hi));
+}
+
+}  // namespace
+
+std::vector<std::string> BbxAhrsParams::validate() const {
+  std::vector<std::string> r;
+  check(r, "tilt_tau_s", tilt_tau_s, 0.01, 1000.0);
+  check(r, "heading_tau_s", heading_tau_s, 0.01, 1000.0);
+  check(r, "heading_max_rate_dps", heading_max_rate_dps, 0.0, 180.0);
+  if (accel_gate_mps2 != 0.0) check(r, "accel_gate_mps2", accel_gate_mps2, 0.0, 1000.0);
+  check(r, "gravity_mps2", gravity_mps2, 9.7, 9.9, true);
+  check(r, "rest_gyro_dps", rest_gyro_dps, 0.0, 90.0);
+  check(r, "rest_accel_mps2", rest_accel_mps2, 0.0, 10.0);
+  check(r, "rest_lp_tau_s", rest_lp_tau_s, 0.0, 10.0);
+  check(r, "rest_min_s", rest_min_s, 0.0, 60.0, true);
+  check(r, "rest_bias_tau_s", rest_bias_tau_s, 0.01, 1000.0);
+  if (motion_bias_tau_s != 0.0) check(r, "motion_bias_tau_s", motion_bias_tau_s, 1.0, 1e6);
+  check(r, "bias_max_dps", bias_max_dps, 0.0, 90.0);
+  check(r, "mag_lp_tau_s", mag_lp_tau_s, 0.0, 100.0);
+  check(r, "mag_max_reject_s", mag_max_reject_s, 0.0, 1e6);
+  check(r, "mag_rejected_rate_factor", mag_rejected_rate_factor, 0.0, 1.0, true);
+  for (auto& m : mag.validate()) r.push_back(std::move(m));
+  return r;
+}
+
+BbxAhrsCoeffs make_bbx_ahrs_coeffs(const BbxAhrsParams& params, double sample_period_s) {
+  auto reasons = params.validate();
+  if (!std::isfinite(sample_period_s) || sample_period_s <= 0.0 || sample_period_s > 10.0)
+    reasons.push_back(fmt::format("sample_period_s = {}: must be in (0, 10] s", sample_period_s));
+  if (!reasons.empty()) {
+    std::string text = "invalid bbx filter parameters:";
+    for (const auto& r : reasons) text += " " + r + ";";
+    throw std::invalid_argument(text);
+  }
+  return BbxAhrsCoeffs{sample_period_s, params};
+}
+
+}  // namespace bbx::fusion
