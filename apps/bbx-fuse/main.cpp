@@ -20,6 +20,7 @@
 
 #include <bbx/calib/calibration_file.hpp>
 #include <bbx/calib/imu_model.hpp>
+#include <bbx/fusion/compare_csv.hpp>
 #include <bbx/fusion/fuse.hpp>
 #include <bbx/fusion/orientation_csv.hpp>
 #include <bbx/parse/dump.hpp>
@@ -53,6 +54,8 @@ struct Options {
   bool gyro_bias_from_dump = false;
   std::string input_format = "auto";
   std::optional<double> sample_period_s;
+  std::string filter = "bbx";
+  bool compare = false;
 };
 
 std::optional<std::string> read_file(const std::string& path) {
@@ -160,7 +163,14 @@ int main(int argc, char** argv) {
   auto* marg_flag = app.add_flag("--marg", opt.marg,
                                  "accel + gyro + magnetometer (9-axis, MATLAB Update; default)");
   imu_flag->excludes(marg_flag);
-  app.add_option("--beta", params.madgwick.beta, "filter gain [rad/s]")->capture_default_str();
+  app.add_option("--filter", opt.filter,
+                 "bbx (default: bbx's own filter) | bbx-offline | madgwick (the seed's, exact) | "
+                 "mahony (docs/fusion.md)")
+      ->check(CLI::IsMember({"bbx", "bbx-offline", "madgwick", "mahony"}))
+      ->capture_default_str();
+  app.add_flag("--compare", opt.compare,
+               "write every filter's orientation side by side (docs/fusion.md \"--compare\")");
+  app.add_option("--beta", params.madgwick.beta, "Madgwick filter gain [rad/s]")->capture_default_str();
   app.add_option("--init", opt.init, "initial quaternion: identity (MATLAB default) | ecompass")
       ->check(CLI::IsMember({"identity", "ecompass"}))
       ->capture_default_str();
@@ -192,6 +202,8 @@ int main(int argc, char** argv) {
   params.init =
       opt.init == "ecompass" ? bbx::fusion::InitMode::ecompass : bbx::fusion::InitMode::identity;
   params.sample_period_s = opt.sample_period_s;
+  for (const auto kind : bbx::fusion::all_filters)
+    if (opt.filter == bbx::fusion::filter_name(kind)) params.filter = kind;
   const auto alignment = parse_alignment(opt.alignment);
   if (!alignment) {
     fmt::print(stderr, "bbx-fuse: --alignment '{}': expected seed, none or 9 numbers\n",
@@ -350,10 +362,18 @@ int main(int argc, char** argv) {
   std::ostream& out = opt.output_path == "-" ? std::cout : file_out;
   std::optional<bbx::fusion::FusionResult> fused;
   {
-    bbx::fusion::OrientationCsvWriter writer(out);
+    std::optional<bbx::fusion::OrientationCsvWriter> writer;
+    if (!opt.compare) writer.emplace(out);
     try {
-      fused = bbx::fusion::fuse(samples, params,
-                                 [&writer](const bbx::fusion::OrientationSample& s) { writer.write(s); });
+      if (opt.compare) {
+        auto c = bbx::fusion::compare_filters(samples, params);
+        bbx::fusion::write_compare_csv(out, c);
+        for (std::size_t i = 0; i < c.filters.size(); ++i)
+          if (c.filters[i] == params.filter) fused = std::move(c.runs[i]);
+      } else {
+        fused = bbx::fusion::fuse(samples, params,
+                                   [&writer](const bbx::fusion::OrientationSample& s) { writer->write(s); });
+      }
     } catch (const std::exception& e) {
       // fuse() checks everything before the first output sample; drop the header-only file.
       const bool bad_input = dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
@@ -365,7 +385,7 @@ int main(int argc, char** argv) {
       }
       return bad_input ? input_error : processing;
     }
-    writer.finish();
+    if (writer) writer->finish();
   }
   const bbx::fusion::FusionResult& result = *fused;
   out.flush();
@@ -400,6 +420,8 @@ int main(int argc, char** argv) {
   nlohmann::json p;
   p["mode"] = marg ? "marg" : "imu";
   p["beta"] = params.madgwick.beta;
+  p["filter"] = opt.filter;
+  p["compare"] = opt.compare;
   p["init"] = opt.init;
   p["alignment"] = {
       {"name", opt.alignment == "seed" || opt.alignment == "none" ? opt.alignment : "matrix"},

@@ -7,7 +7,9 @@
 #include <benchmark/benchmark.h>
 
 #include <bbx/fusion/fuse.hpp>
+#include <bbx/fusion/bbx_ahrs.hpp>
 #include <bbx/fusion/madgwick.hpp>
+#include <bbx/fusion/mahony.hpp>
 
 namespace {
 
@@ -55,6 +57,33 @@ void BM_MadgwickMargUpdate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_MadgwickMargUpdate);
+
+// Issue 13, acceptance 3: the bbx filter's update (9-axis), goal <= 2x BM_MadgwickMargUpdate.
+void BM_BbxMargUpdate(benchmark::State& state) {
+  const Inputs& in = inputs();
+  bbx::fusion::BbxAhrs filter(bbx::fusion::BbxAhrsParams{}, 0.01);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    filter.update(in.gyro[k], in.accel[k], in.mag[k], true);
+    k = (k + 1) & 4095;
+    benchmark::DoNotOptimize(filter.state());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BbxMargUpdate);
+
+void BM_MahonyMargUpdate(benchmark::State& state) {
+  const Inputs& in = inputs();
+  bbx::fusion::Mahony filter(bbx::fusion::MahonyParams{}, 0.01);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    filter.update(in.gyro[k], in.accel[k], in.mag[k], true);
+    k = (k + 1) & 4095;
+    benchmark::DoNotOptimize(filter.state());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_MahonyMargUpdate);
 
 // The whole library path per sample (alignment, update, Euler, output vector) on 100k samples.
 void BM_FuseMarg100k(benchmark::State& state) {

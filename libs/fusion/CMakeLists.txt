@@ -2,6 +2,8 @@
 add_library(bbx_fusion
   src/bbx_ahrs.cpp
   src/bbx_ahrs_params.cpp
+  src/compare.cpp
+  src/compare_csv.cpp
   src/ecompass.cpp
   src/euler.cpp
   src/filter_runs.cpp

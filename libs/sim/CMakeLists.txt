@@ -6,6 +6,7 @@ add_library(bbx_sim
   src/dump.cpp
   src/dlpf.cpp
   src/earth.cpp
+  src/mag_disturbance.cpp
   src/mpu_registers.cpp
   src/nmea.cpp
   src/scenario.cpp

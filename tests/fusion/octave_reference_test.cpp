@@ -93,7 +93,7 @@ TEST(OctaveReference, CommandLine) {
     const auto out = (dir / ("out_" + mode + ".csv")).string();
     const std::string cmd = std::string("\"") + BBX_FUSE_EXE + "\" \"" + ref_dir +
                             "/madgwick_input.csv\" --" + mode +
-                            " --alignment none --init identity --beta 0.1 -o \"" + out +
+                            " --filter madgwick --alignment none --init identity --beta 0.1 -o \"" + out +
                             "\" 2> \"" + (dir / "stderr.txt").string() + "\"";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     expect_matches_reference(read_numeric_csv(out),

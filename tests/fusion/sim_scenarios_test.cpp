@@ -11,109 +11,11 @@
 
 #include <gtest/gtest.h>
 
-#include <bbx/calib/imu_model.hpp>
-#include <bbx/fusion/fuse.hpp>
-#include <bbx/parse/scales.hpp>
-#include <bbx/sim/scenario_json.hpp>
-#include <bbx/sim/simulate.hpp>
+#include "sim_truth.hpp"
 
 namespace {
 
-constexpr double deg = 180.0 / 3.14159265358979323846;
-
-double wrap_deg(double a) {
-  while (a > 180.0) a -= 360.0;
-  while (a <= -180.0) a += 360.0;
-  return a;
-}
-
-struct Errors {
-  std::vector<double> t_s, heading_deg, roll_deg, pitch_deg;
-  std::vector<bool> rest;
-};
-
-struct Simulated {
-  bbx::sim::SimResult sim;
-  std::vector<bbx::parse::ImuSample> calibrated;
-  double declination_deg = 0.0;
-};
-
-Simulated simulate_file(const std::string& name) {
-  const auto scenario = bbx::sim::load_scenario_file(std::string(BBX_TESTDATA_DIR) + "/scenarios/" + name);
-  Simulated s;
-  s.sim = bbx::sim::simulate(scenario, scenario.seed);
-  s.declination_deg = scenario.earth.declination_deg;
-  // Calibration = the inverse of the simulator's true error model (calibration.hpp models).
-  const auto& e = s.sim.errors;
-  bbx::calib::Calibration c;
-  c.gyro.calibrated = true;
-  c.gyro.bias_rads = e.gyro.bias_rads;
-  c.accel.calibrated = true;
-  c.accel.offset_mps2 = e.accel.offset_mps2;
-  c.accel.matrix = e.accel.scale_misalignment.inverse();
-  c.mag.calibrated = true;
-  c.mag.hard_iron_uT = e.mag.hard_iron_uT;
-  c.mag.soft_iron = e.mag.soft_iron.inverse();
-  s.calibrated = bbx::calib::apply_calibration(c, s.sim.samples);
-  return s;
-}
-
-// Truth in the filter's terms: nwu_from_f = nwu_from_ned * ned_from_mpu * mpu_from_f, with nwu
-// on magnetic north (declination D east-positive) and F the seed alignment (180 deg about z_mpu).
-Errors fuse_errors(const Simulated& s, bbx::fusion::FusionMode mode, bbx::fusion::InitMode init) {
-  bbx::fusion::FuseParams p;
-  p.mode = mode;
-  p.init = init;
-  p.alignment = bbx::fusion::Alignment::seed();
-  const auto r = bbx::fusion::fuse(s.calibrated, p);
-  EXPECT_EQ(r.sample_period_s, 0.01);
-  const Eigen::Matrix3d nwu_from_nedmag = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  const Eigen::Matrix3d nedmag_from_ned =
-      Eigen::AngleAxisd(-s.declination_deg / deg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d mpu_from_f = Eigen::Vector3d(-1, -1, 1).asDiagonal();
-  Errors out;
-  for (std::size_t k = 0; k < r.samples.size(); ++k) {
-    const auto& truth = s.sim.truth[k];
-    const Eigen::Matrix3d true_nwu_from_f =
-        nwu_from_nedmag * nedmag_from_ned * truth.ned_from_mpu.toRotationMatrix() * mpu_from_f;
-    const Eigen::Matrix3d fused = r.samples[k].nwu_from_f.toRotationMatrix();
-    // Earth-frame error rotation: its rotation about the vertical is the heading error, valid
-    // at any attitude (Euler yaw is not, near pitch +-90 deg).
-    const Eigen::Matrix3d err = fused * true_nwu_from_f.transpose();
-    out.t_s.push_back(s.sim.samples[k].t_s);
-    out.heading_deg.push_back(std::atan2(err(1, 0), err(0, 0)) * deg);
-    const auto e_true = bbx::fusion::euler_zyx_deg(Eigen::Quaterniond(true_nwu_from_f));
-    out.roll_deg.push_back(wrap_deg(r.samples[k].euler.roll_deg - e_true.roll_deg));
-    out.pitch_deg.push_back(wrap_deg(r.samples[k].euler.pitch_deg - e_true.pitch_deg));
-    out.rest.push_back(truth.gyro_in_mpu_rads.norm() < 1e-9);
-  }
-  return out;
-}
-
-double rms(const std::vector<double>& v, const std::vector<bool>& keep) {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < v.size(); ++k)
-    if (keep[k]) sum += v[k] * v[k], ++n;
-  EXPECT_GT(n, 100u);
-  return std::sqrt(sum / static_cast<double>(n));
-}
-
-std::vector<bool> window(const Errors& e, double from_s, double to_s, bool rest_only) {
-  std::vector<bool> keep(e.t_s.size());
-  for (std::size_t k = 0; k < keep.size(); ++k)
-    keep[k] = e.t_s[k] >= from_s && e.t_s[k] < to_s && (!rest_only || e.rest[k]);
-  return keep;
-}
-
-double mean(const std::vector<double>& v, const std::vector<bool>& keep) {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < v.size(); ++k)
-    if (keep[k]) sum += v[k], ++n;
-  EXPECT_GT(n, 100u);
-  return sum / static_cast<double>(n);
-}
+using namespace bbx_test;
 
 class SimMarg : public ::testing::TestWithParam<std::tuple<const char*, bbx::fusion::InitMode>> {};
 

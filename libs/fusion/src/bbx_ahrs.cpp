@@ -39,6 +39,7 @@ void BbxAhrs::initialise(const Eigen::Vector3d& accel, const Eigen::Vector3d& ma
   s.accel_i_lp2_mps2 = s.accel_i_lp1_mps2;
   s.accel_lp_mps2 = accel;
   s.mag_i_lp_uT = s.i_from_f * mag;
+  s.mag_lp_s = 0.0;
   s.initialised = true;
   s.t_s = 0.0;
 }
@@ -94,7 +95,9 @@ bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest) {
   const BbxAhrsParams& p = coeffs_.p;
   const double dt = coeffs_.dt_s;
   auto& s = state_;
-  // Low-pass in frame i (noise; the field is constant there), then to the earth frame.
+  // Low-pass in frame i (noise; the field is constant there), then the tests and the heading on
+  // it. After a rejection the heading waits 3 low-pass time constants, until the disturbed
+  // samples have (95 %) left the low-pass.
   s.mag_i_lp_uT += lp_gain(dt, p.mag_lp_tau_s, s.t_s) * (s.i_from_f * mag_uT - s.mag_i_lp_uT);
   const Eigen::Vector3d m_e = s.nwu_from_i * s.mag_i_lp_uT;
   const double h = std::hypot(m_e.x(), m_e.y());
@@ -102,6 +105,8 @@ bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest) {
   if (!(h > 0.05 * norm)) return false;  // field (almost) vertical: heading unobservable
   const bool accepted = classify_field(s.mag, norm, std::atan2(-m_e.z(), h), dt,
                                        /*learn=*/true, p.mag);
+  s.mag_lp_s = accepted ? s.mag_lp_s + dt : 0.0;
+  if (accepted && s.mag_lp_s < 3.0 * p.mag_lp_tau_s && s.t_s > s.mag_lp_s) return false;
   if (!accepted && s.mag.disturbed_s < p.mag_max_reject_s) return false;
   const double max_rate =
       p.heading_max_rate_dps * rad_per_deg * (accepted ? 1.0 : p.mag_rejected_rate_factor);

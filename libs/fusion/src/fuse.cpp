@@ -6,10 +6,30 @@
 
 #include <fmt/format.h>
 
+#include <bbx/fusion/filter_runs.hpp>
+
 namespace bbx::fusion {
 
+const char* filter_name(FilterKind kind) {
+  switch (kind) {
+    case FilterKind::madgwick: return "madgwick";
+    case FilterKind::mahony: return "mahony";
+    case FilterKind::bbx: return "bbx";
+    case FilterKind::bbx_offline: return "bbx-offline";
+  }
+  return "?";
+}
+
 std::vector<std::string> FuseParams::validate() const {
-  std::vector<std::string> reasons = madgwick.validate();
+  std::vector<std::string> reasons;
+  switch (filter) {
+    case FilterKind::madgwick: reasons = madgwick.validate(); break;
+    case FilterKind::mahony: reasons = mahony.validate(); break;
+    case FilterKind::bbx:
+    case FilterKind::bbx_offline: reasons = bbx.validate(); break;
+  }
+  if (resume_from && filter != FilterKind::madgwick)
+    reasons.push_back("resume_from: only the Madgwick filter can resume from a saved state");
   for (auto& r : alignment.validate()) reasons.push_back("alignment: " + r);
   if (init == InitMode::ecompass && !resume_from)
     for (auto& r : ecompass.validate()) reasons.push_back(r);
@@ -23,6 +43,49 @@ std::vector<std::string> FuseParams::validate() const {
     reasons.push_back("resume_from: quaternion is not finite or not of unit norm (1e-6)");
   return reasons;
 }
+
+namespace {
+
+// Mahony and bbx: the whole run first (the offline form needs all of it), then the sink.
+void run_other_filter(std::span<const parse::ImuSample> samples, const FuseParams& params,
+                      const MadgwickState& initial, FusionResult& result,
+                      const OrientationSink& sink) {
+  const std::size_t n = samples.size();
+  std::vector<Eigen::Vector3d> gyro(n), accel(n), mag;
+  if (params.mode == FusionMode::marg) mag.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    gyro[k] = params.alignment.f_from_mpu * samples[k].gyro_rads;
+    accel[k] = params.alignment.f_from_mpu * samples[k].accel_mps2;
+    if (!mag.empty()) mag[k] = params.alignment.f_from_mag * samples[k].mag_uT;
+  }
+  const AlignedInputs in{gyro, accel, mag};
+  const double dt = result.sample_period_s;
+  // bbx initialises itself from the first sample unless an e-compass window was asked for.
+  std::optional<Eigen::Quaterniond> given;
+  if (result.ecompass) given = initial.nwu_from_f;
+  Orientations q;
+  switch (params.filter) {
+    case FilterKind::mahony: q = run_mahony(in, params.mahony, dt, initial.nwu_from_f); break;
+    case FilterKind::bbx: q = run_bbx(in, params.bbx, dt, given); break;
+    case FilterKind::bbx_offline: q = run_bbx_offline(in, params.bbx, dt, given); break;
+    case FilterKind::madgwick: break;
+  }
+  OrientationSample out;
+  for (std::size_t k = 0; k < n; ++k) {
+    out.index = samples[k].index;
+    out.t_s = samples[k].t_s;
+    out.nwu_from_f = q[k];
+    out.euler = euler_zyx_deg(q[k]);
+    out.outcome = UpdateOutcome::updated;
+    sink(out);
+  }
+  if (n > 0) {
+    result.initial_state.nwu_from_f = q.front();
+    result.final_state.nwu_from_f = q.back();
+  }
+}
+
+}  // namespace
 
 FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& params) {
   FusionResult result;
@@ -82,6 +145,10 @@ FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& p
   }
   result.initial_state = initial;
 
+  if (params.filter != FilterKind::madgwick) {
+    run_other_filter(samples, params, initial, result, sink);
+    return result;
+  }
   Madgwick filter(params.madgwick, result.sample_period_s, initial);
   OrientationSample out;
   for (std::size_t k = 0; k < n; ++k) {

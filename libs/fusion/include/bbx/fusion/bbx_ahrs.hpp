@@ -107,6 +107,7 @@ struct BbxAhrsState {
   Eigen::Vector3d accel_i_lp2_mps2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_lp_mps2 = Eigen::Vector3d::Zero();  ///< in F, for rest detection
   Eigen::Vector3d mag_i_lp_uT = Eigen::Vector3d::Zero();     ///< field in frame i, low-passed
+  double mag_lp_s = 0.0;  ///< time the field has been accepted without a break
   double still_s = 0.0;  ///< how long the rest conditions have held
   double rest_s = 0.0;   ///< time spent at rest in the current rest (after rest_min_s)
   double t_s = 0.0;      ///< time since initialisation

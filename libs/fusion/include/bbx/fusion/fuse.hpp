@@ -1,6 +1,7 @@
 #pragma once
 // Offline orientation of a whole log (or a chunk of it): alignment, optional e-compass
-// initialisation, then the streaming Madgwick filter, one output per input sample.
+// initialisation, then the chosen filter (the seed's streaming Madgwick, Mahony, or bbx's own
+// filter online or offline; docs/fusion.md), one output per input sample.
 // Calibration is NOT applied here: the caller passes calibrated samples (bbx::calib applies a
 // calibration file; libs/fusion does not depend on libs/calib).
 #include <cstddef>
@@ -13,7 +14,9 @@
 
 #include <bbx/fusion/ecompass.hpp>
 #include <bbx/fusion/euler.hpp>
+#include <bbx/fusion/bbx_ahrs.hpp>
 #include <bbx/fusion/madgwick.hpp>
+#include <bbx/fusion/mahony.hpp>
 #include <bbx/fusion/remap.hpp>
 #include <bbx/fusion/sample_period.hpp>
 #include <bbx/parse/imu_sample.hpp>
@@ -26,16 +29,30 @@ enum class InitMode {
   ecompass,  ///< from accel + mag over the first static window (EcompassParams)
 };
 
+enum class FilterKind {
+  madgwick,     ///< the seed's filter, bit-exact with the MATLAB class (library default)
+  mahony,       ///< Mahony 2008 explicit complementary filter (mahony.hpp)
+  bbx,          ///< bbx's own filter, online (bbx_ahrs.hpp); bbx-fuse's default
+  bbx_offline,  ///< the same, forward-backward over the whole log (filter_runs.hpp)
+};
+/// "madgwick", "mahony", "bbx", "bbx-offline" (the CLI's spelling).
+[[nodiscard]] const char* filter_name(FilterKind kind);
+
 struct FuseParams {
   FusionMode mode = FusionMode::marg;
+  /// Which filter runs. Everything but madgwick needs SI input (m/s^2, uT): its gates and
+  /// rest thresholds are physical.
+  FilterKind filter = FilterKind::madgwick;
   MadgwickParams madgwick;
+  MahonyParams mahony;
+  BbxAhrsParams bbx;
   InitMode init = InitMode::identity;
   EcompassParams ecompass;
   Alignment alignment = Alignment::seed();
   /// Overrides the period estimated from t_s [s].
   std::optional<double> sample_period_s;
   /// Continue from a previous chunk's final state (overrides `init`). With the same sample
-  /// period, processing a log in chunks gives bit-identical results to one pass.
+  /// period, processing a log in chunks gives bit-identical results to one pass. Madgwick only.
   std::optional<MadgwickState> resume_from;
 
   [[nodiscard]] std::vector<std::string> validate() const;
@@ -54,8 +71,8 @@ struct FusionResult {
   double sample_period_s = 0.0;
   std::optional<SamplePeriodEstimate> period_estimate;  ///< empty if the period was given
   std::optional<EcompassResult> ecompass;               ///< set with InitMode::ecompass
-  MadgwickState initial_state;
-  MadgwickState final_state;
+  MadgwickState initial_state;  ///< the attitude the filter started from (all filters)
+  MadgwickState final_state;    ///< the last output attitude (all filters)
   std::size_t skipped_zero_accel = 0;
   std::size_t skipped_zero_mag = 0;
 };

@@ -1,0 +1,130 @@
+// The bbx filter's building blocks against constructed inputs with known truth (issue 13).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <bbx/fusion/bbx_ahrs.hpp>
+#include <bbx/fusion/euler.hpp>
+#include <bbx/fusion/filter_runs.hpp>
+#include <bbx/fusion/mag_disturbance.hpp>
+
+namespace {
+
+using bbx::fusion::BbxAhrs;
+using bbx::fusion::BbxAhrsParams;
+constexpr double deg = 180.0 / 3.14159265358979323846;
+
+// Specific force and field seen in F by a device at rest with attitude nwu_from_f.
+struct Static {
+  Eigen::Quaterniond nwu_from_f;
+  Eigen::Vector3d accel_mps2, mag_uT;
+};
+Static at_rest(double roll_deg, double pitch_deg, double yaw_deg) {
+  Static s;
+  s.nwu_from_f = Eigen::AngleAxisd(yaw_deg / deg, Eigen::Vector3d::UnitZ()) *
+                 Eigen::AngleAxisd(pitch_deg / deg, Eigen::Vector3d::UnitY()) *
+                 Eigen::AngleAxisd(roll_deg / deg, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d field_nwu(20.0, 0.0, -45.0);  // dip 66 deg, as in central Europe
+  s.accel_mps2 = s.nwu_from_f.conjugate() * Eigen::Vector3d(0.0, 0.0, 9.81);
+  s.mag_uT = s.nwu_from_f.conjugate() * field_nwu;
+  return s;
+}
+
+TEST(BbxAhrs, EstimatesTheGyroBiasAtRestAndHoldsTheAttitude) {
+  const Static s = at_rest(10.0, -20.0, 35.0);
+  const Eigen::Vector3d bias(0.01, -0.015, 0.02);  // rad/s, within bias_max_dps
+  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  for (int k = 0; k < 6000; ++k) f.update(bias, s.accel_mps2, s.mag_uT, true);
+  EXPECT_LT((f.state().gyro_bias_rads - bias).norm(), 1e-6);
+  EXPECT_LT(f.state().nwu_from_f.angularDistance(s.nwu_from_f) * deg, 0.1);
+}
+
+TEST(BbxAhrs, TheMagnetometerNeverTilts) {
+  const Static s = at_rest(5.0, 8.0, 0.0);
+  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  for (int k = 0; k < 500; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
+  const auto before = bbx::fusion::euler_zyx_deg(f.state().nwu_from_f);
+  // A field turned 60 deg about the vertical (same norm and dip: accepted): heading follows,
+  // roll and pitch stay.
+  const Eigen::Vector3d turned =
+      s.nwu_from_f.conjugate() * (Eigen::AngleAxisd(60.0 / deg, Eigen::Vector3d::UnitZ()) *
+                                  (s.nwu_from_f * s.mag_uT));
+  for (int k = 0; k < 6000; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, turned, true);
+  const auto after = bbx::fusion::euler_zyx_deg(f.state().nwu_from_f);
+  EXPECT_NEAR(after.roll_deg, before.roll_deg, 1e-6);
+  EXPECT_NEAR(after.pitch_deg, before.pitch_deg, 1e-6);
+  EXPECT_GT(std::abs(after.yaw_deg - before.yaw_deg), 55.0);  // 60 s: rate-bounded, then tau 15 s
+}
+
+TEST(BbxAhrs, RateOfTheHeadingCorrectionIsBounded) {
+  const Static s = at_rest(0.0, 0.0, 0.0);
+  BbxAhrsParams p;
+  BbxAhrs f(p, 0.01);
+  for (int k = 0; k < 500; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
+  // The field turns 90 deg at once (the low-passed field passes through a shorter vector, so it
+  // is briefly rejected); 5 s later the correction runs, clipped, for 10 s.
+  const Eigen::Vector3d turned = Eigen::AngleAxisd(90.0 / deg, Eigen::Vector3d::UnitZ()) * s.mag_uT;
+  for (int k = 0; k < 500; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, turned, true);
+  const double yaw0 = bbx::fusion::euler_zyx_deg(f.state().nwu_from_f).yaw_deg;
+  for (int k = 0; k < 1000; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, turned, true);
+  const double moved = std::abs(bbx::fusion::euler_zyx_deg(f.state().nwu_from_f).yaw_deg - yaw0);
+  EXPECT_LE(moved, p.heading_max_rate_dps * 10.0 + 1e-6);
+  EXPECT_GT(moved, p.heading_max_rate_dps * 10.0 * 0.99);
+}
+
+TEST(MagDisturbance, RejectsNormAndDipChangesAndAdoptsASteadyNewField) {
+  bbx::fusion::MagDisturbanceParams p;
+  bbx::fusion::MagReference ref;
+  const double dip = 66.0 / deg;
+  EXPECT_TRUE(bbx::fusion::classify_field(ref, 49.0, dip, 0.01, true, p));
+  EXPECT_FALSE(bbx::fusion::classify_field(ref, 49.0 * 1.2, dip, 0.01, true, p));
+  EXPECT_FALSE(bbx::fusion::classify_field(ref, 49.0, dip + 8.0 / deg, 0.01, true, p));
+  EXPECT_TRUE(bbx::fusion::classify_field(ref, 49.0 * 1.05, dip + 3.0 / deg, 0.01, true, p));
+  bool accepted = false;
+  int k = 0;
+  for (; k < 5000 && !accepted; ++k) accepted = bbx::fusion::classify_field(ref, 60.0, dip, 0.01, true, p);
+  EXPECT_TRUE(accepted);
+  EXPECT_NEAR(k * 0.01, p.new_ref_s, 0.05);
+  EXPECT_NEAR(ref.norm_uT, 60.0, 1e-9);
+}
+
+TEST(BbxAhrs, ValidateNamesEveryBadParameter) {
+  BbxAhrsParams p;
+  EXPECT_TRUE(p.validate().empty());
+  p.tilt_tau_s = 0.0;
+  p.heading_tau_s = std::nan("");
+  p.mag.norm_tol = 2.0;
+  EXPECT_EQ(p.validate().size(), 3u);
+  EXPECT_THROW(BbxAhrs(p, 0.01), std::invalid_argument);
+  EXPECT_THROW(BbxAhrs(BbxAhrsParams{}, 0.0), std::invalid_argument);
+}
+
+// Offline: a constant rotation about the vertical with a gyro bias; both directions agree.
+TEST(BbxOffline, FollowsAKnownRotation) {
+  const double dt = 0.01, rate = 10.0 / deg;
+  const std::size_t n = 6000;
+  std::vector<Eigen::Vector3d> gyro(n), accel(n), mag(n);
+  std::vector<Eigen::Quaterniond> truth(n);
+  const Static s0 = at_rest(3.0, -4.0, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const double yaw = k < 1000 ? 0.0 : rate * (t - 10.0);
+    truth[k] = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * s0.nwu_from_f;
+    const Eigen::Vector3d w_e(0.0, 0.0, k < 1000 ? 0.0 : rate);
+    gyro[k] = truth[k].conjugate() * w_e + Eigen::Vector3d(0.005, 0.0, -0.005);
+    accel[k] = truth[k].conjugate() * Eigen::Vector3d(0.0, 0.0, 9.81);
+    mag[k] = truth[k].conjugate() * Eigen::Vector3d(20.0, 0.0, -45.0);
+  }
+  const bbx::fusion::AlignedInputs in{gyro, accel, mag};
+  const auto online = bbx::fusion::run_bbx(in, BbxAhrsParams{}, dt, std::nullopt);
+  const auto offline = bbx::fusion::run_bbx_offline(in, BbxAhrsParams{}, dt, std::nullopt);
+  double worst_online = 0.0, worst_offline = 0.0;
+  for (std::size_t k = 2000; k < n; ++k) {
+    worst_online = std::max(worst_online, online[k].angularDistance(truth[k]) * deg);
+    worst_offline = std::max(worst_offline, offline[k].angularDistance(truth[k]) * deg);
+  }
+  EXPECT_LT(worst_online, 1.0);
+  EXPECT_LT(worst_offline, 1.0);
+}
+
+}  // namespace
