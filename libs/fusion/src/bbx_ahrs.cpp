@@ -9,11 +9,19 @@
 namespace bbx::fusion {
 namespace {
 
-constexpr double rad_per_deg = 3.14159265358979323846 / 180.0;
-
 // Gain of a first-order low-pass of time constant tau_s, running mean while t_s < tau_s.
 double lp_gain(double dt_s, double tau_s, double t_s) {
   return dt_s / std::max(std::min(tau_s, t_s), dt_s);
+}
+
+// atan2(y, x) with a fast path for small angles (|y| <= 0.05 x: the series to y^5, error
+// below 1e-9 rad), the usual case of a converged heading error.
+double small_atan2(double y, double x) {
+  if (x > 0.0 && std::abs(y) <= 0.05 * x) {
+    const double r = y / x, r2 = r * r;
+    return r * (1.0 - r2 * (1.0 / 3.0 - r2 * 0.2));
+  }
+  return std::atan2(y, x);
 }
 
 Eigen::Vector3d clamp_abs(const Eigen::Vector3d& v, double limit) {
@@ -45,83 +53,76 @@ void BbxAhrs::initialise(const Eigen::Vector3d& accel, const Eigen::Vector3d& ma
 }
 
 bool BbxAhrs::update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2) {
-  const BbxAhrsParams& p = coeffs_.p;
-  const double dt = coeffs_.dt_s;
+  const BbxAhrsCoeffs& c = coeffs_;
   auto& s = state_;
-  s.accel_lp_mps2 += std::min(1.0, dt / p.rest_lp_tau_s) * (accel_mps2 - s.accel_lp_mps2);
-  const bool still = gyro_rads.norm() < p.rest_gyro_dps * rad_per_deg &&
-                     (accel_mps2 - s.accel_lp_mps2).norm() < p.rest_accel_mps2;
-  s.still_s = still ? s.still_s + dt : 0.0;
-  if (s.still_s < p.rest_min_s) {
+  s.accel_lp_mps2 += c.k_rest_lp * (accel_mps2 - s.accel_lp_mps2);
+  const bool still = gyro_rads.squaredNorm() < c.rest_gyro2_rads2 &&
+                     (accel_mps2 - s.accel_lp_mps2).squaredNorm() < c.rest_accel2_mps4;
+  s.still_s = still ? s.still_s + c.dt_s : 0.0;
+  if (s.still_s < c.p.rest_min_s) {
     s.rest_s = 0.0;
     return false;
   }
   // At rest the gyro measures its bias (plus noise and the earth rate, ~0.004 deg/s).
-  s.rest_s += dt;
-  s.gyro_bias_rads += lp_gain(dt, p.rest_bias_tau_s, s.rest_s) * (gyro_rads - s.gyro_bias_rads);
-  s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, p.bias_max_dps * rad_per_deg);
+  s.rest_s += c.dt_s;
+  s.gyro_bias_rads += lp_gain(c.dt_s, c.p.rest_bias_tau_s, s.rest_s) * (gyro_rads - s.gyro_bias_rads);
+  s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, c.bias_max_rads);
   return true;
 }
 
-bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest) {
-  const BbxAhrsParams& p = coeffs_.p;
-  const double dt = coeffs_.dt_s;
+bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& correction_e) {
+  const BbxAhrsCoeffs& c = coeffs_;
+  const BbxAhrsParams& p = c.p;
   auto& s = state_;
   if (p.accel_gate_mps2 > 0.0 && std::abs(accel_mps2.norm() - p.gravity_mps2) > p.accel_gate_mps2)
     return false;
   // Low-pass in frame i, where gravity is (almost) constant and a bounded velocity makes the
   // linear acceleration average to zero; then rotate the filtered "up" onto z (about a
   // horizontal axis only).
-  const double k = lp_gain(dt, 0.5 * p.tilt_tau_s, s.t_s);
-  s.accel_i_lp1_mps2 += k * (s.i_from_f * accel_mps2 - s.accel_i_lp1_mps2);
+  const double k = s.t_s >= 0.5 * p.tilt_tau_s ? c.k_tilt : lp_gain(c.dt_s, 0.5 * p.tilt_tau_s, s.t_s);
+  s.accel_i_lp1_mps2 += k * (i_from_f_ * accel_mps2 - s.accel_i_lp1_mps2);
   s.accel_i_lp2_mps2 += k * (s.accel_i_lp1_mps2 - s.accel_i_lp2_mps2);
-  const Eigen::Vector3d a_e = s.nwu_from_i * s.accel_i_lp2_mps2;
-  const double h = std::hypot(a_e.x(), a_e.y());
-  if (!(h > 0.0)) return true;
-  const double angle = std::atan2(h, a_e.z());
-  const Eigen::Vector3d axis(a_e.y() / h, -a_e.x() / h, 0.0);  // a_e x z, normalised
-  const Eigen::Quaterniond d(Eigen::AngleAxisd(angle, axis));
-  s.nwu_from_i = d * s.nwu_from_i;
-  // The corrections' mean rate is the bias error (Mahony2008 (13)), horizontal axes only.
-  if (!at_rest && p.motion_bias_tau_s > 0.0 && s.t_s > p.tilt_tau_s) {
-    const Eigen::Vector3d rate_e = (angle / dt) * axis;
-    s.gyro_bias_rads -= (dt / p.motion_bias_tau_s) * (s.nwu_from_f.conjugate() * rate_e);
-    s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, p.bias_max_dps * rad_per_deg);
-  }
+  const Eigen::Vector3d a_e = nwu_from_i_ * s.accel_i_lp2_mps2;
+  // The rotation taking unit u = a_e / |a_e| onto z: q ~ [1 + u.z, u x z] (no trigonometry).
+  const double inv = 1.0 / a_e.norm();
+  const double w = 1.0 + a_e.z() * inv, x = a_e.y() * inv, y = -a_e.x() * inv;
+  if (!(w > 1e-6)) return false;  // filtered "up" pointing down: cannot happen after the start
+  const double n = 1.0 / std::sqrt(w * w + x * x + y * y);
+  s.nwu_from_i = Eigen::Quaterniond(w * n, x * n, y * n, 0.0) * s.nwu_from_i;
+  correction_e += Eigen::Vector3d(2.0 * x * n, 2.0 * y * n, 0.0);  // ~ angle * axis
   return true;
 }
 
-bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest) {
-  const BbxAhrsParams& p = coeffs_.p;
-  const double dt = coeffs_.dt_s;
+bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, Eigen::Vector3d& correction_e) {
+  const BbxAhrsCoeffs& c = coeffs_;
+  const BbxAhrsParams& p = c.p;
   auto& s = state_;
   // Low-pass in frame i (noise; the field is constant there), then the tests and the heading on
   // it. After a rejection the heading waits 3 low-pass time constants, until the disturbed
   // samples have (95 %) left the low-pass.
-  s.mag_i_lp_uT += lp_gain(dt, p.mag_lp_tau_s, s.t_s) * (s.i_from_f * mag_uT - s.mag_i_lp_uT);
-  const Eigen::Vector3d m_e = s.nwu_from_i * s.mag_i_lp_uT;
-  const double h = std::hypot(m_e.x(), m_e.y());
-  const double norm = m_e.norm();
-  if (!(h > 0.05 * norm)) return false;  // field (almost) vertical: heading unobservable
-  const bool accepted = classify_field(s.mag, norm, std::atan2(-m_e.z(), h), dt,
-                                       /*learn=*/true, p.mag);
-  s.mag_lp_s = accepted ? s.mag_lp_s + dt : 0.0;
+  const double k = s.t_s >= p.mag_lp_tau_s ? c.k_mag_lp : lp_gain(c.dt_s, p.mag_lp_tau_s, s.t_s);
+  s.mag_i_lp_uT += k * (i_from_f_ * mag_uT - s.mag_i_lp_uT);
+  // nwu_from_i_ is from before the tilt correction of this update: the heading uses the
+  // horizontal components, which a small tilt step changes only to second order.
+  const Eigen::Vector3d m_e = nwu_from_i_ * s.mag_i_lp_uT;
+  const double h2 = m_e.x() * m_e.x() + m_e.y() * m_e.y();
+  const double norm2 = h2 + m_e.z() * m_e.z();
+  if (!(h2 > 0.0025 * norm2)) return false;  // field (almost) vertical: heading unobservable
+  const double h = std::sqrt(h2);
+  const bool accepted =
+      classify_field(s.mag, std::sqrt(norm2), std::atan2(-m_e.z(), h), c.dt_s, /*learn=*/true, p.mag);
+  s.mag_lp_s = accepted ? s.mag_lp_s + c.dt_s : 0.0;
   if (accepted && s.mag_lp_s < 3.0 * p.mag_lp_tau_s && s.t_s > s.mag_lp_s) return false;
   if (!accepted && s.mag.disturbed_s < p.mag_max_reject_s) return false;
-  const double max_rate =
-      p.heading_max_rate_dps * rad_per_deg * (accepted ? 1.0 : p.mag_rejected_rate_factor);
+  const double max_step = c.max_heading_step_rad * (accepted ? 1.0 : p.mag_rejected_rate_factor);
   // Heading error: the horizontal field should point to magnetic north (+x of nwu).
-  const double psi = std::atan2(m_e.y(), m_e.x());
-  const double step = std::clamp(-psi * lp_gain(dt, p.heading_tau_s, s.t_s), -max_rate * dt,
-                                 max_rate * dt);
-  s.nwu_from_i = Eigen::Quaterniond(std::cos(0.5 * step), 0.0, 0.0, std::sin(0.5 * step)) *
-                 s.nwu_from_i;
-  // Vertical-axis bias from the heading corrections, like the tilt's (accepted field only).
-  if (accepted && !at_rest && p.motion_bias_tau_s > 0.0 && s.t_s > p.heading_tau_s) {
-    const Eigen::Vector3d rate_e(0.0, 0.0, step / dt);
-    s.gyro_bias_rads -= (dt / p.motion_bias_tau_s) * (s.nwu_from_f.conjugate() * rate_e);
-    s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, p.bias_max_dps * rad_per_deg);
-  }
+  const double psi = small_atan2(m_e.y(), m_e.x());
+  const double kh = s.t_s >= p.heading_tau_s ? c.k_heading : lp_gain(c.dt_s, p.heading_tau_s, s.t_s);
+  const double step = std::clamp(-psi * kh, -max_step, max_step);
+  // Rz(step) to first order; renormalised at the end of the update.
+  s.nwu_from_i = Eigen::Quaterniond(1.0, 0.0, 0.0, 0.5 * step) * s.nwu_from_i;
+  // Vertical-axis bias from the accepted field's corrections only.
+  if (accepted) correction_e.z() += step;
   return true;
 }
 
@@ -138,8 +139,18 @@ BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vecto
   // Strapdown integration of the bias-corrected gyro, i_from_f <- i_from_f (x) [1, w dt / 2].
   const Eigen::Vector3d half = (0.5 * dt) * (gyro_rads - s.gyro_bias_rads);
   s.i_from_f = (s.i_from_f * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z())).normalized();
-  step.accel_used = correct_tilt(accel_mps2, step.at_rest);
-  if (use_mag && mag_uT.squaredNorm() > 0.0) step.mag_used = correct_heading(mag_uT, step.at_rest);
+  i_from_f_ = s.i_from_f.toRotationMatrix();
+  nwu_from_i_ = s.nwu_from_i.toRotationMatrix();
+  Eigen::Vector3d correction_e = Eigen::Vector3d::Zero();
+  step.accel_used = correct_tilt(accel_mps2, correction_e);
+  if (use_mag && mag_uT.squaredNorm() > 0.0) step.mag_used = correct_heading(mag_uT, correction_e);
+  // In motion the corrections' mean rate is the bias error (Mahony2008 (13)): horizontal axes
+  // from the tilt, the vertical from an accepted field.
+  if (!step.at_rest && coeffs_.k_motion_bias > 0.0 && s.t_s > coeffs_.p.tilt_tau_s &&
+      s.t_s > coeffs_.p.heading_tau_s) {
+    s.gyro_bias_rads -= (coeffs_.k_motion_bias / dt) * (s.nwu_from_f.conjugate() * correction_e);
+    s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, coeffs_.bias_max_rads);
+  }
   s.nwu_from_i.normalize();
   s.nwu_from_f = s.nwu_from_i * s.i_from_f;
   s.t_s += dt;

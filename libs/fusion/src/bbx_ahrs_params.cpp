@@ -1,5 +1,6 @@
 #include <bbx/fusion/bbx_ahrs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,7 +48,18 @@ BbxAhrsCoeffs make_bbx_ahrs_coeffs(const BbxAhrsParams& params, double sample_pe
     for (const auto& r : reasons) text += " " + r + ";";
     throw std::invalid_argument(text);
   }
-  return BbxAhrsCoeffs{sample_period_s, params};
+  constexpr double rad_per_deg = 3.14159265358979323846 / 180.0;
+  BbxAhrsCoeffs c{sample_period_s, params};
+  c.k_tilt = std::min(1.0, sample_period_s / (0.5 * params.tilt_tau_s));
+  c.k_heading = std::min(1.0, sample_period_s / params.heading_tau_s);
+  c.k_mag_lp = std::min(1.0, sample_period_s / params.mag_lp_tau_s);
+  c.k_rest_lp = std::min(1.0, sample_period_s / params.rest_lp_tau_s);
+  c.k_motion_bias = params.motion_bias_tau_s > 0.0 ? sample_period_s / params.motion_bias_tau_s : 0.0;
+  c.rest_gyro2_rads2 = std::pow(params.rest_gyro_dps * rad_per_deg, 2);
+  c.rest_accel2_mps4 = params.rest_accel_mps2 * params.rest_accel_mps2;
+  c.bias_max_rads = params.bias_max_dps * rad_per_deg;
+  c.max_heading_step_rad = params.heading_max_rate_dps * rad_per_deg * sample_period_s;
+  return c;
 }
 
 }  // namespace bbx::fusion

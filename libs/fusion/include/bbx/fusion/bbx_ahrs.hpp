@@ -85,6 +85,11 @@ struct BbxAhrsParams {
 struct BbxAhrsCoeffs {
   double dt_s = 0.01;
   BbxAhrsParams p;
+  // Derived once (per-update divisions and trigonometry are the cost, bench/README.md).
+  double k_tilt = 0.0, k_heading = 0.0, k_mag_lp = 0.0, k_rest_lp = 0.0;  ///< dt / tau
+  double k_motion_bias = 0.0;  ///< dt / motion_bias_tau_s, 0 if off
+  double rest_gyro2_rads2 = 0.0, rest_accel2_mps4 = 0.0;  ///< squared thresholds
+  double bias_max_rads = 0.0, max_heading_step_rad = 0.0;
 };
 
 /// Throws std::invalid_argument listing every reason if params or sample period are unusable.
@@ -137,11 +142,15 @@ class BbxAhrs {
  private:
   void initialise(const Eigen::Vector3d& accel, const Eigen::Vector3d& mag, bool use_mag);
   bool update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2);
-  bool correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest);
-  bool correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest);
+  // Apply one correction each; add its rotation vector (earth frame) to correction_e.
+  bool correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& correction_e);
+  bool correct_heading(const Eigen::Vector3d& mag_uT, Eigen::Vector3d& correction_e);
 
   BbxAhrsCoeffs coeffs_;
   BbxAhrsState state_;
+  // Rotation matrices of this update's i_from_f and nwu_from_i (one conversion, several uses).
+  Eigen::Matrix3d i_from_f_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d nwu_from_i_ = Eigen::Matrix3d::Identity();
 };
 
 }  // namespace bbx::fusion
