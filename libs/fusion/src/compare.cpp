@@ -2,7 +2,7 @@
 
 namespace bbx::fusion {
 
-FilterComparison compare_filters(std::span<const parse::ImuSample> samples,
+FilterComparison compare_filters(std::span<const imu::ImuSample> samples,
                                  const FuseParams& params, std::span<const FilterKind> filters) {
   FilterComparison c;
   for (const FilterKind kind : filters) {

@@ -47,7 +47,7 @@ std::vector<std::string> FuseParams::validate() const {
 namespace {
 
 // Mahony and bbx: the whole run first (the offline form needs all of it), then the sink.
-void run_other_filter(std::span<const parse::ImuSample> samples, const FuseParams& params,
+void run_other_filter(std::span<const imu::ImuSample> samples, const FuseParams& params,
                       const MadgwickState& initial, FusionResult& result,
                       const OrientationSink& sink) {
   const std::size_t n = samples.size();
@@ -87,7 +87,7 @@ void run_other_filter(std::span<const parse::ImuSample> samples, const FuseParam
 
 }  // namespace
 
-FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& params) {
+FusionResult fuse(std::span<const imu::ImuSample> samples, const FuseParams& params) {
   FusionResult result;
   result.samples.reserve(samples.size());
   auto streamed = fuse(samples, params, [&result](const OrientationSample& s) {
@@ -97,7 +97,7 @@ FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& p
   return streamed;
 }
 
-FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& params,
+FusionResult fuse(std::span<const imu::ImuSample> samples, const FuseParams& params,
                   const OrientationSink& sink) {
   if (const auto reasons = params.validate(); !reasons.empty()) {
     std::string text = "invalid fusion parameters:";

@@ -16,7 +16,7 @@ struct FilterComparison {
 };
 
 /// fuse() once per filter with params (only `filter` changes). Same errors as fuse().
-[[nodiscard]] FilterComparison compare_filters(std::span<const parse::ImuSample> samples,
+[[nodiscard]] FilterComparison compare_filters(std::span<const imu::ImuSample> samples,
                                                const FuseParams& params,
                                                std::span<const FilterKind> filters = all_filters);
 
