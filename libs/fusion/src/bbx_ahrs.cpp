@@ -1,0 +1,160 @@
+// The bbx filter's update (equations: docs/fusion.md "The bbx filter").
+#include <bbx/fusion/bbx_ahrs.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <bbx/fusion/ecompass.hpp>
+
+namespace bbx::fusion {
+namespace {
+
+// Gain of a first-order low-pass of time constant tau_s, running mean while t_s < tau_s.
+double lp_gain(double dt_s, double tau_s, double t_s) {
+  return dt_s / std::max(std::min(tau_s, t_s), dt_s);
+}
+
+// atan2(y, x) with a fast path for small angles (|y| <= 0.05 x: the series to y^5, error
+// below 1e-9 rad), the usual case of a converged heading error.
+double small_atan2(double y, double x) {
+  if (x > 0.0 && std::abs(y) <= 0.05 * x) {
+    const double r = y / x, r2 = r * r;
+    return r * (1.0 - r2 * (1.0 / 3.0 - r2 * 0.2));
+  }
+  return std::atan2(y, x);
+}
+
+Eigen::Vector3d clamp_abs(const Eigen::Vector3d& v, double limit) {
+  return v.cwiseMax(-limit).cwiseMin(limit);
+}
+
+}  // namespace
+
+BbxAhrs::BbxAhrs(const BbxAhrsParams& params, double sample_period_s, const BbxAhrsState& initial)
+    : coeffs_(make_bbx_ahrs_coeffs(params, sample_period_s)), state_(initial) {}
+
+void BbxAhrs::initialise(const Eigen::Vector3d& accel, const Eigen::Vector3d& mag, bool use_mag) {
+  auto& s = state_;
+  if (!s.initialised) {  // else: the attitude was given (e.g. an e-compass window)
+    s.nwu_from_f = Eigen::Quaterniond::FromTwoVectors(accel, Eigen::Vector3d::UnitZ());
+    if (use_mag && accel.cross(mag).norm() > 0.1 * accel.norm() * mag.norm())
+      s.nwu_from_f = ecompass_nwu_from_f(accel, mag);
+  }
+  s.nwu_from_f.normalize();
+  s.i_from_f = s.nwu_from_f;  // frame i starts as nwu
+  s.nwu_from_i = Eigen::Quaterniond::Identity();
+  s.accel_i_lp1_mps2 = s.i_from_f * accel;
+  s.accel_i_lp2_mps2 = s.accel_i_lp1_mps2;
+  s.accel_lp_mps2 = accel;
+  s.mag_i_lp_uT = s.i_from_f * mag;
+  s.mag_lp_s = 0.0;
+  s.initialised = true;
+  s.t_s = 0.0;
+}
+
+bool BbxAhrs::update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2) {
+  const BbxAhrsCoeffs& c = coeffs_;
+  auto& s = state_;
+  s.accel_lp_mps2 += c.k_rest_lp * (accel_mps2 - s.accel_lp_mps2);
+  const bool still = gyro_rads.squaredNorm() < c.rest_gyro2_rads2 &&
+                     (accel_mps2 - s.accel_lp_mps2).squaredNorm() < c.rest_accel2_mps4;
+  s.still_s = still ? s.still_s + c.dt_s : 0.0;
+  if (s.still_s < c.p.rest_min_s) {
+    s.rest_s = 0.0;
+    return false;
+  }
+  // At rest the gyro measures its bias (plus noise and the earth rate, ~0.004 deg/s).
+  s.rest_s += c.dt_s;
+  s.gyro_bias_rads += lp_gain(c.dt_s, c.p.rest_bias_tau_s, s.rest_s) * (gyro_rads - s.gyro_bias_rads);
+  s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, c.bias_max_rads);
+  return true;
+}
+
+bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& correction_e) {
+  const BbxAhrsCoeffs& c = coeffs_;
+  const BbxAhrsParams& p = c.p;
+  auto& s = state_;
+  if (p.accel_gate_mps2 > 0.0 && std::abs(accel_mps2.norm() - p.gravity_mps2) > p.accel_gate_mps2)
+    return false;
+  // Low-pass in frame i, where gravity is (almost) constant and a bounded velocity makes the
+  // linear acceleration average to zero; then rotate the filtered "up" onto z (about a
+  // horizontal axis only).
+  const double k = s.t_s >= 0.5 * p.tilt_tau_s ? c.k_tilt : lp_gain(c.dt_s, 0.5 * p.tilt_tau_s, s.t_s);
+  s.accel_i_lp1_mps2 += k * (i_from_f_ * accel_mps2 - s.accel_i_lp1_mps2);
+  s.accel_i_lp2_mps2 += k * (s.accel_i_lp1_mps2 - s.accel_i_lp2_mps2);
+  const Eigen::Vector3d a_e = nwu_from_i_ * s.accel_i_lp2_mps2;
+  // The rotation taking unit u = a_e / |a_e| onto z: q ~ [1 + u.z, u x z] (no trigonometry).
+  const double inv = 1.0 / a_e.norm();
+  const double w = 1.0 + a_e.z() * inv, x = a_e.y() * inv, y = -a_e.x() * inv;
+  if (!(w > 1e-6)) return false;  // filtered "up" pointing down: cannot happen after the start
+  const double n = 1.0 / std::sqrt(w * w + x * x + y * y);
+  s.nwu_from_i = Eigen::Quaterniond(w * n, x * n, y * n, 0.0) * s.nwu_from_i;
+  correction_e += Eigen::Vector3d(2.0 * x * n, 2.0 * y * n, 0.0);  // ~ angle * axis
+  return true;
+}
+
+bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, Eigen::Vector3d& correction_e) {
+  const BbxAhrsCoeffs& c = coeffs_;
+  const BbxAhrsParams& p = c.p;
+  auto& s = state_;
+  // Low-pass in frame i (noise; the field is constant there), then the tests and the heading on
+  // it. After a rejection the heading waits 3 low-pass time constants, until the disturbed
+  // samples have (95 %) left the low-pass.
+  const double k = s.t_s >= p.mag_lp_tau_s ? c.k_mag_lp : lp_gain(c.dt_s, p.mag_lp_tau_s, s.t_s);
+  s.mag_i_lp_uT += k * (i_from_f_ * mag_uT - s.mag_i_lp_uT);
+  // nwu_from_i_ is from before the tilt correction of this update: the heading uses the
+  // horizontal components, which a small tilt step changes only to second order.
+  const Eigen::Vector3d m_e = nwu_from_i_ * s.mag_i_lp_uT;
+  const double h2 = m_e.x() * m_e.x() + m_e.y() * m_e.y();
+  const double norm2 = h2 + m_e.z() * m_e.z();
+  if (!(h2 > 0.0025 * norm2)) return false;  // field (almost) vertical: heading unobservable
+  const double h = std::sqrt(h2);
+  const bool accepted =
+      classify_field(s.mag, std::sqrt(norm2), std::atan2(-m_e.z(), h), c.dt_s, /*learn=*/true, p.mag);
+  s.mag_lp_s = accepted ? s.mag_lp_s + c.dt_s : 0.0;
+  if (accepted && s.mag_lp_s < 3.0 * p.mag_lp_tau_s && s.t_s > s.mag_lp_s) return false;
+  if (!accepted && s.mag.disturbed_s < p.mag_max_reject_s) return false;
+  const double max_step = c.max_heading_step_rad * (accepted ? 1.0 : p.mag_rejected_rate_factor);
+  // Heading error: the horizontal field should point to magnetic north (+x of nwu).
+  const double psi = small_atan2(m_e.y(), m_e.x());
+  const double kh = s.t_s >= p.heading_tau_s ? c.k_heading : lp_gain(c.dt_s, p.heading_tau_s, s.t_s);
+  const double step = std::clamp(-psi * kh, -max_step, max_step);
+  // Rz(step) to first order; renormalised at the end of the update.
+  s.nwu_from_i = Eigen::Quaterniond(1.0, 0.0, 0.0, 0.5 * step) * s.nwu_from_i;
+  // Vertical-axis bias from the accepted field's corrections only.
+  if (accepted) correction_e.z() += step;
+  return true;
+}
+
+BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2,
+                            const Eigen::Vector3d& mag_uT, bool use_mag) {
+  BbxAhrsStep step;
+  auto& s = state_;
+  if (s.t_s == 0.0) {  // first update: set up the attitude (unless given) and the filters
+    if (accel_mps2.norm() == 0.0) return step;
+    initialise(accel_mps2, mag_uT, use_mag && mag_uT.norm() > 0.0);
+  }
+  const double dt = coeffs_.dt_s;
+  step.at_rest = update_rest(gyro_rads, accel_mps2);
+  // Strapdown integration of the bias-corrected gyro, i_from_f <- i_from_f (x) [1, w dt / 2].
+  const Eigen::Vector3d half = (0.5 * dt) * (gyro_rads - s.gyro_bias_rads);
+  s.i_from_f = (s.i_from_f * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z())).normalized();
+  i_from_f_ = s.i_from_f.toRotationMatrix();
+  nwu_from_i_ = s.nwu_from_i.toRotationMatrix();
+  Eigen::Vector3d correction_e = Eigen::Vector3d::Zero();
+  step.accel_used = correct_tilt(accel_mps2, correction_e);
+  if (use_mag && mag_uT.squaredNorm() > 0.0) step.mag_used = correct_heading(mag_uT, correction_e);
+  // In motion the corrections' mean rate is the bias error (Mahony2008 (13)): horizontal axes
+  // from the tilt, the vertical from an accepted field.
+  if (!step.at_rest && coeffs_.k_motion_bias > 0.0 && s.t_s > coeffs_.p.tilt_tau_s &&
+      s.t_s > coeffs_.p.heading_tau_s) {
+    s.gyro_bias_rads -= (coeffs_.k_motion_bias / dt) * (s.nwu_from_f.conjugate() * correction_e);
+    s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, coeffs_.bias_max_rads);
+  }
+  s.nwu_from_i.normalize();
+  s.nwu_from_f = s.nwu_from_i * s.i_from_f;
+  s.t_s += dt;
+  return step;
+}
+
+}  // namespace bbx::fusion
