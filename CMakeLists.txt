@@ -36,6 +36,7 @@ add_subdirectory(libs/parse)
 add_subdirectory(libs/sim)
 add_subdirectory(libs/calib)
 add_subdirectory(libs/fusion)
+add_subdirectory(libs/nav)
 
 add_subdirectory(apps)
 

@@ -1,0 +1,73 @@
+#pragma once
+// Parameters of the GNSS-aided inertial smoother (docs/nav.md "Parameters" gives each one's
+// source). Units in the names; ranges are checked by validate().
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bbx::nav {
+
+struct NavParams {
+  /// IMU samples per covariance step and measurement epoch (1..50). 10 at 100 Hz = 10 Hz: the
+  /// nominal state still integrates every sample; only P, the updates and the smoother run slower.
+  int block_samples = 10;
+
+  // IMU noise (continuous-time densities) and bias random walks.
+  double gyro_noise_rads_rthz = 3.5e-4;       ///< 2x MPU-9250 Table 1 (0.01 dps/rtHz); 1e-5..1e-1
+  double accel_noise_mps2_rthz = 0.03;        ///< white specific-force noise incl. vibration; 1e-4..1
+  double gyro_bias_walk_rads_rts = 2e-5;      ///< gyro bias random walk; 0..1e-2
+  double accel_bias_walk_mps2_rts = 2e-4;     ///< accel bias random walk; 0..1
+  bool earth_rotation = true;                 ///< gyros sense the Earth rate (a simulator may not)
+
+  // Initial uncertainty (1 sigma).
+  double initial_tilt_sigma_deg = 3.0;
+  double initial_heading_sigma_deg = 15.0;
+  double initial_velocity_sigma_mps = 1.0;
+  double initial_gyro_bias_sigma_rads = 5e-3;  ///< residual after calibration (0.3 dps)
+  double initial_accel_bias_sigma_mps2 = 0.1;  ///< residual after calibration
+  double init_window_s = 0.5;                  ///< accel/mag averaging for the initial attitude
+
+  // GPS (NMEA as the firmware stores it: RMC position/speed/course of the epoch).
+  double gps_latency_s = 0.12;          ///< epoch to stored-record delay (docs/nav.md); 0..1
+  double gps_uere_m = 1.7;              ///< horizontal sigma = HDOP x this; vertical = VDOP x this
+  double gps_min_position_sigma_m = 1.0;
+  double gps_velocity_sigma_mps = 0.15; ///< per horizontal axis
+  int gps_min_satellites = 4;
+  double gps_max_hdop = 10.0;
+  double gps_gate_chi2 = 25.0;          ///< reject innovations above this Mahalanobis^2
+  /// Firmware 1 stores the RMC of epoch k with the GGA (altitude) of epoch k-1: altitude lag, s.
+  double gps_altitude_lag_s = 1.0;
+
+  // Magnetometer heading.
+  bool use_magnetometer = true;
+  double mag_heading_sigma_deg = 3.0;       ///< per block, covers residual soft/hard iron
+  double mag_field_tolerance = 0.12;        ///< reject if | |m|/F - 1 | exceeds this
+  double mag_dip_tolerance_deg = 6.0;       ///< reject if |dip - I| exceeds this
+  /// Declination override (deg, east positive); unset = IGRF-13 at the first fix and date.
+  std::optional<double> declination_deg;
+
+  // Rest: zero velocity (ZUPT) and zero angular rate (ZARU).
+  double rest_gyro_rads = 0.02;          ///< max |bias-corrected rate| of every sample in the block
+  double rest_accel_std_mps2 = 0.08;     ///< max std of |f| over the block
+  double zupt_sigma_mps = 0.02;
+  double zaru_sigma_rads = 1e-3;
+
+  // Non-holonomic constraint: no lateral / vertical body velocity while rolling.
+  double nhc_min_speed_mps = 1.5;
+  double nhc_sigma_mps = 0.15;
+  double nhc_max_lateral_accel_mps2 = 7.0;  ///< above: possible skid, constraint off
+  double nhc_max_yaw_rate_rads = 1.2;       ///< above: spin, constraint off
+
+  // Crash pulses and clipping.
+  double clip_fraction = 0.97;            ///< |raw| >= this x 32767 on any axis: clipped sample
+  double pulse_accel_mps2 = 29.4;         ///< |f| above (3 g): a pulse sample
+  double pulse_hold_s = 1.0;              ///< NHC / ZUPT / mag off this long after a pulse sample
+  double clipped_velocity_sigma_mps = 1.0;  ///< velocity noise added per clipped sample
+
+  /// Local gravity override (m/s^2); unset = the dump's value or WGS84 normal gravity.
+  std::optional<double> gravity_mps2;
+
+  [[nodiscard]] std::vector<std::string> validate() const;
+};
+
+}  // namespace bbx::nav

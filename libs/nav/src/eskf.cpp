@@ -1,0 +1,86 @@
+#include "eskf.hpp"
+
+namespace bbx::nav::detail {
+
+Mat3 skew(const Vec3& w) {
+  Mat3 s;
+  s << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
+  return s;
+}
+
+Eigen::Quaterniond quat_exp(const Vec3& v) {
+  const double a = v.norm();
+  if (a < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z()).normalized();
+  const Vec3 u = v / a * std::sin(0.5 * a);
+  return {std::cos(0.5 * a), u.x(), u.y(), u.z()};
+}
+
+Vec3 quat_log(const Eigen::Quaterniond& q_in) {
+  Eigen::Quaterniond q = q_in;
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const double n = q.vec().norm();
+  if (n < 1e-12) return 2.0 * q.vec();
+  return 2.0 * std::atan2(n, q.w()) / n * q.vec();
+}
+
+Nominal inject(const Nominal& x, const Err& dx) {
+  Nominal y = x;
+  y.q = (x.q * quat_exp(dx.segment<3>(ia))).normalized();
+  y.v += dx.segment<3>(iv);
+  y.p += dx.segment<3>(ip);
+  y.bg += dx.segment<3>(ibg);
+  y.ba += dx.segment<3>(iba);
+  return y;
+}
+
+Err difference(const Nominal& a, const Nominal& b) {
+  Err d;
+  d.segment<3>(ia) = quat_log(b.q.conjugate() * a.q);
+  d.segment<3>(iv) = a.v - b.v;
+  d.segment<3>(ip) = a.p - b.p;
+  d.segment<3>(ibg) = a.bg - b.bg;
+  d.segment<3>(iba) = a.ba - b.ba;
+  return d;
+}
+
+void BlockTransition::reset(const Mat3& r0) { *this = BlockTransition{}; r0_ = r0; }
+
+void BlockTransition::add(const Mat3& r, const Vec3& f, double dt) {
+  const Vec3 rf_dt = r * f * dt;
+  vbg_ += skew(rf_dt) * s_r_;
+  s_r_ += r * dt;
+  dv_ += rf_dt;
+  p_dv_ += skew(dv_) * dt;
+  p_vbg_ += vbg_ * dt;
+  p_sr_ += s_r_ * dt;
+  t_ += dt;
+}
+
+Cov BlockTransition::phi(const Mat3& r_end) const {
+  Cov F = Cov::Identity();
+  F.block<3, 3>(ia, ia) = r_end.transpose() * r0_;
+  F.block<3, 3>(ia, ibg) = -r_end.transpose() * s_r_;
+  F.block<3, 3>(iv, ia) = -skew(dv_) * r0_;
+  F.block<3, 3>(iv, ibg) = vbg_;
+  F.block<3, 3>(iv, iba) = -s_r_;
+  F.block<3, 3>(ip, iv) = Mat3::Identity() * t_;
+  F.block<3, 3>(ip, ia) = -p_dv_ * r0_;
+  F.block<3, 3>(ip, ibg) = p_vbg_;
+  F.block<3, 3>(ip, iba) = -p_sr_;
+  return F;
+}
+
+void integrate(Nominal& x, const Vec3& gyro, const Vec3& accel, double dt, const Earth& earth) {
+  const Mat3 r0 = x.q.toRotationMatrix();
+  const Vec3 w = gyro - x.bg - r0.transpose() * earth.rate_ned_rads;
+  const Vec3 f = accel - x.ba;
+  const Vec3 a0 = r0 * f + earth.gravity_ned_mps2 - 2.0 * earth.rate_ned_rads.cross(x.v);
+  x.q = (x.q * quat_exp(w * dt)).normalized();
+  const Vec3 a1 = x.q.toRotationMatrix() * f + earth.gravity_ned_mps2 -
+                  2.0 * earth.rate_ned_rads.cross(x.v + a0 * dt);
+  const Vec3 a = 0.5 * (a0 + a1);
+  x.p += x.v * dt + 0.5 * a * dt * dt;
+  x.v += a * dt;
+}
+
+}  // namespace bbx::nav::detail

@@ -1,0 +1,91 @@
+#pragma once
+// Error-state Kalman filter pieces (docs/nav.md): nominal kinematics, block transition matrix,
+// the measurement update, and the boxplus/boxminus of the state. Internal to libs/nav.
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace bbx::nav::detail {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Err = Eigen::Matrix<double, 15, 1>;
+using Cov = Eigen::Matrix<double, 15, 15>;
+
+/// Error-state layout: attitude (local, rad), velocity NED, position NED, gyro bias, accel bias.
+enum : int { ia = 0, iv = 3, ip = 6, ibg = 9, iba = 12 };
+
+struct Nominal {
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< ned_from_body
+  Vec3 v = Vec3::Zero(), p = Vec3::Zero(), bg = Vec3::Zero(), ba = Vec3::Zero();
+};
+
+[[nodiscard]] Mat3 skew(const Vec3& w);
+[[nodiscard]] Eigen::Quaterniond quat_exp(const Vec3& rotation_rad);
+[[nodiscard]] Vec3 quat_log(const Eigen::Quaterniond& q);
+/// x boxplus dx: R Exp(dtheta) (Sola2017 (282), local perturbation), the rest additive.
+[[nodiscard]] Nominal inject(const Nominal& x, const Err& dx);
+/// a boxminus b: the dx with b boxplus dx = a.
+[[nodiscard]] Err difference(const Nominal& a, const Nominal& b);
+
+/// The world the nominal state moves in.
+struct Earth {
+  Vec3 gravity_ned_mps2 = Vec3(0.0, 0.0, 9.80665);
+  Vec3 rate_ned_rads = Vec3::Zero();  ///< Earth rotation in NED (zero = not modelled)
+};
+
+/// Accumulates one block's transition matrix from the per-sample rotation and specific force
+/// (closed-form integrals of the error dynamics, docs/nav.md "Propagation").
+class BlockTransition {
+ public:
+  void reset(const Mat3& r0);
+  /// One sample: r = ned_from_body at the sample start, f = corrected specific force, dt.
+  void add(const Mat3& r, const Vec3& f, double dt);
+  /// Phi for the block; r_end = ned_from_body at the block end.
+  [[nodiscard]] Cov phi(const Mat3& r_end) const;
+  [[nodiscard]] double duration_s() const { return t_; }
+
+ private:
+  Mat3 r0_ = Mat3::Identity();
+  Mat3 s_r_ = Mat3::Zero();         // int R ds
+  Vec3 dv_ = Vec3::Zero();          // int R f ds
+  Mat3 vbg_ = Mat3::Zero();         // int [R f]x (int_0^s R du) ds
+  Mat3 p_dv_ = Mat3::Zero();        // int [dv(s)]x ds
+  Mat3 p_vbg_ = Mat3::Zero();       // int vbg(s) ds
+  Mat3 p_sr_ = Mat3::Zero();        // int s_r(s) ds
+  double t_ = 0.0;
+};
+
+/// Nominal strapdown step: q <- q Exp(w dt), v, p by the trapezoid of the NED acceleration.
+void integrate(Nominal& x, const Vec3& gyro_body_rads, const Vec3& accel_body_mps2, double dt,
+               const Earth& earth);
+
+struct UpdateResult {
+  bool accepted = false;
+  double mahalanobis2 = 0.0;
+};
+
+/// Kalman update with residual r = z - h(x), H, R; rejected (no change) if r' S^-1 r > gate.
+/// On acceptance the correction is injected into x and P <- (I - K H) P (symmetrised).
+template <int M>
+UpdateResult kalman_update(Nominal& x, Cov& P, const Eigen::Matrix<double, M, 1>& r,
+                           const Eigen::Matrix<double, M, 15>& H,
+                           const Eigen::Matrix<double, M, M>& R, double gate) {
+  const Eigen::Matrix<double, 15, M> PHt = P * H.transpose();
+  const Eigen::Matrix<double, M, M> S = H * PHt + R;
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
+  UpdateResult out;
+  if (llt.info() != Eigen::Success) return out;
+  out.mahalanobis2 = r.dot(llt.solve(r));
+  if (!std::isfinite(out.mahalanobis2) || out.mahalanobis2 > gate) return out;
+  const Eigen::Matrix<double, 15, M> K = llt.solve(PHt.transpose()).transpose();
+  x = inject(x, K * r);
+  P -= K * PHt.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  out.accepted = true;
+  return out;
+}
+
+}  // namespace bbx::nav::detail

@@ -1,0 +1,100 @@
+// Forward pass: nominal strapdown at every sample, covariance and measurements once per block
+// (docs/nav.md "Propagation", "Process noise").
+#include <algorithm>
+#include <cmath>
+
+#include "prepared.hpp"
+
+namespace bbx::nav::detail {
+namespace {
+
+Cov process_noise(const NavParams& prm, double T, std::size_t clipped) {
+  Cov Q = Cov::Zero();
+  const double sg2 = prm.gyro_noise_rads_rthz * prm.gyro_noise_rads_rthz;
+  const double sa2 = prm.accel_noise_mps2_rthz * prm.accel_noise_mps2_rthz;
+  const double sc2 = static_cast<double>(clipped) * prm.clipped_velocity_sigma_mps * prm.clipped_velocity_sigma_mps;
+  for (int k = 0; k < 3; ++k) {
+    Q(ia + k, ia + k) = sg2 * T;
+    Q(iv + k, iv + k) = sa2 * T + sc2;
+    Q(ip + k, ip + k) = sa2 * T * T * T / 3.0 + sc2 * T * T / 4.0;
+    Q(iv + k, ip + k) = Q(ip + k, iv + k) = sa2 * T * T / 2.0 + sc2 * T / 2.0;
+    Q(ibg + k, ibg + k) = prm.gyro_bias_walk_rads_rts * prm.gyro_bias_walk_rads_rts * T;
+    Q(iba + k, iba + k) = prm.accel_bias_walk_mps2_rts * prm.accel_bias_walk_mps2_rts * T;
+  }
+  return Q;
+}
+
+}  // namespace
+
+ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
+  const std::size_t n = in.t_s.size();
+  const auto bs = static_cast<std::size_t>(prm.block_samples);
+  ForwardRun out;
+  out.states.resize(n);
+  out.node_of.resize(n);
+  out.nodes.reserve(n / bs + 2);
+
+  Nominal x = in.x0;
+  Cov P = in.p0;
+  std::size_t next_gps = 0;
+  // GPS epochs before the first sample cannot be placed; they are counted as rejected.
+  while (next_gps < in.gps.size() && in.gps[next_gps].t_epoch_s < in.t_s.front()) {
+    out.counts.rejected[m_gps_position] += 1;
+    ++next_gps;
+  }
+  double last_pulse_t = -1e300;
+  {
+    Node node0;
+    node0.sample = 0;
+    node0.predicted = x;
+    node0.p_pred = P;
+    if (in.pulse[0]) last_pulse_t = in.t_s[0];
+    BlockSummary b{0, 0, in.t_s[0] - last_pulse_t <= prm.pulse_hold_s, Vec3::Zero()};
+    node0.rest = update_node(in, prm, b, next_gps, in.t_s[0], x, P, out.counts);
+    node0.filtered = x;
+    node0.p_filt = P;
+    out.nodes.push_back(node0);
+    out.states[0] = x;
+    out.node_of[0] = 0;
+  }
+
+  BlockTransition bt;
+  std::size_t first = 1;
+  while (first < n) {
+    const std::size_t last = std::min(n - 1, first + bs - 1);
+    bt.reset(x.q.toRotationMatrix());
+    const Vec3 v_start = x.v;
+    std::size_t clipped = 0;
+    for (std::size_t i = first; i <= last; ++i) {
+      const double dt = in.t_s[i] - in.t_s[i - 1];
+      const Vec3 w = 0.5 * (in.gyro[i - 1] + in.gyro[i]);
+      const Vec3 f = 0.5 * (in.accel[i - 1] + in.accel[i]);
+      bt.add(x.q.toRotationMatrix(), f - x.ba, dt);
+      integrate(x, w, f, dt, in.earth);
+      if (in.clipped[i]) ++clipped;
+      if (in.pulse[i]) last_pulse_t = in.t_s[i];
+      out.states[i] = x;
+      out.node_of[i] = out.nodes.size() - 1;
+    }
+    Node node;
+    node.sample = last;
+    node.phi = bt.phi(x.q.toRotationMatrix());
+    P = node.phi * P * node.phi.transpose() + process_noise(prm, bt.duration_s(), clipped);
+    node.predicted = x;
+    node.p_pred = P;
+    BlockSummary b{first, last, in.t_s[last] - last_pulse_t <= prm.pulse_hold_s,
+                   (x.v - v_start) / std::max(bt.duration_s(), 1e-9)};
+    node.rest = update_node(in, prm, b, next_gps, in.t_s[last], x, P, out.counts);
+    node.filtered = x;
+    node.p_filt = P;
+    out.states[last] = x;
+    out.node_of[last] = out.nodes.size();
+    out.nodes.push_back(node);
+    first = last + 1;
+  }
+  // Epochs after the last sample: nothing to apply them to.
+  for (; next_gps < in.gps.size(); ++next_gps) out.counts.rejected[m_gps_position] += 1;
+  return out;
+}
+
+}  // namespace bbx::nav::detail

@@ -1,0 +1,83 @@
+// Initial state (docs/nav.md "Initialisation"): tilt from the mean specific force over the first
+// init_window_s, heading from the tilt-compensated magnetometer (or the first GPS course when
+// moving), velocity from the first GPS epoch, position at the origin.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "setup.hpp"
+
+namespace bbx::nav::detail {
+namespace {
+constexpr double rad = std::numbers::pi / 180.0;
+
+Eigen::Quaterniond from_euler(double roll, double pitch, double heading) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(heading, Vec3::UnitZ()) *
+                            Eigen::AngleAxisd(pitch, Vec3::UnitY()) *
+                            Eigen::AngleAxisd(roll, Vec3::UnitX()));
+}
+}  // namespace
+
+void initial_state(Setup& s, const NavParams& prm) {
+  Prepared& p = s.prepared;
+  const double t0 = p.t_s.front();
+  Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.t_s.size() && p.t_s[i] - t0 <= prm.init_window_s; ++i, ++n) {
+    f += p.accel[i];
+    m += p.mag[i];
+  }
+  f /= static_cast<double>(n);
+  m /= static_cast<double>(n);
+  // At rest f_body = R' (0, 0, -g): pitch = atan2(f_x, |f_yz|), roll = atan2(-f_y, -f_z).
+  const double pitch = std::atan2(f.x(), std::hypot(f.y(), f.z()));
+  const double roll = std::atan2(-f.y(), -f.z());
+  double heading = 0.0;
+  double heading_sigma = prm.initial_heading_sigma_deg * rad;
+
+  // First usable GPS epoch near the start.
+  const GpsEpoch* g0 = nullptr;
+  for (const auto& e : p.gps)
+    if (e.fix.valid && e.ned_m && e.t_epoch_s >= t0 - 0.5) { g0 = &e; break; }
+  const bool moving_gps = g0 && g0->t_epoch_s - t0 < 2.0 && g0->fix.speed_mps && *g0->fix.speed_mps > 3.0 && g0->fix.course_deg;
+
+  const Eigen::Quaterniond level = from_euler(roll, pitch, 0.0);
+  bool mag_ok = false;
+  if (prm.use_magnetometer && p.field_ned_uT) {
+    const Vec3 ml = level * m;  // horizontal frame aligned with the body heading
+    const Vec3& ref = *p.field_ned_uT;
+    mag_ok = std::abs(m.norm() / ref.norm() - 1.0) <= prm.mag_field_tolerance;
+    if (mag_ok) heading = std::atan2(ref.y(), ref.x()) - std::atan2(ml.y(), ml.x());
+  }
+  if (!mag_ok && moving_gps) {
+    heading = *g0->fix.course_deg * rad;
+    heading_sigma = std::max(heading_sigma, 10.0 * rad);
+  } else if (!mag_ok) {
+    heading_sigma = std::max(heading_sigma, 60.0 * rad);
+    s.warnings.push_back("initial heading unknown (no usable magnetometer or GPS course): large initial error");
+  }
+  p.x0.q = from_euler(roll, pitch, std::remainder(heading, 2.0 * std::numbers::pi));
+
+  double sv = prm.initial_velocity_sigma_mps;
+  if (g0 && g0->t_epoch_s - t0 < 2.0 && g0->fix.speed_mps && g0->fix.course_deg) {
+    const double spd = *g0->fix.speed_mps, c = *g0->fix.course_deg * rad;
+    p.x0.v = Vec3(spd * std::cos(c), spd * std::sin(c), 0.0);
+    sv = std::max(sv, 0.5 + 2.0 * std::abs(g0->t_epoch_s - t0));
+    p.x0.p = *g0->ned_m - p.x0.v * (g0->t_epoch_s - t0);
+  } else {
+    sv = std::max(sv, 5.0);
+    if (g0) p.x0.p = *g0->ned_m;
+  }
+  const double sp = g0 ? 5.0 + sv * std::abs(g0->t_epoch_s - t0) : 100.0;
+
+  p.p0 = Cov::Zero();
+  const double st = prm.initial_tilt_sigma_deg * rad;
+  // Local attitude error: tilt about body x/y, heading mostly about body z for small tilt.
+  p.p0.block<3, 3>(ia, ia) = Vec3(st * st, st * st, heading_sigma * heading_sigma).asDiagonal();
+  p.p0.block<3, 3>(iv, iv) = Mat3::Identity() * sv * sv;
+  p.p0.block<3, 3>(ip, ip) = Mat3::Identity() * sp * sp;
+  p.p0.block<3, 3>(ibg, ibg) = Mat3::Identity() * std::pow(prm.initial_gyro_bias_sigma_rads, 2);
+  p.p0.block<3, 3>(iba, iba) = Mat3::Identity() * std::pow(prm.initial_accel_bias_sigma_mps2, 2);
+}
+
+}  // namespace bbx::nav::detail

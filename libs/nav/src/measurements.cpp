@@ -1,0 +1,179 @@
+// Measurement models at a node (docs/nav.md "Measurements"): GPS position / altitude / velocity,
+// zero velocity and zero rate at rest, the non-holonomic constraint and magnetometer heading.
+// Each builds r = z - h(x), its Jacobian H with respect to the error state, and R.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "prepared.hpp"
+
+namespace bbx::nav::detail {
+namespace {
+
+constexpr double rad = std::numbers::pi / 180.0;
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+template <int M>
+void count(Counts& c, Meas m, const UpdateResult& u) {
+  (u.accepted ? c.accepted : c.rejected)[m] += 1;
+}
+
+// GPS epochs whose epoch time is in (t_prev, t_node]: the state is extrapolated back to the
+// epoch with the node's velocity / acceleration (first order; the gap is < one block).
+void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& blk,
+                 std::size_t& next, double t_node, Nominal& x, Cov& P, Counts& c) {
+  while (next < in.gps.size() && in.gps[next].t_epoch_s <= t_node) {
+    const GpsEpoch& e = in.gps[next++];
+    const GpsFix& f = e.fix;
+    const bool quality = f.valid && e.ned_m && (!f.satellites || *f.satellites >= prm.gps_min_satellites) &&
+                         (!f.hdop || *f.hdop <= prm.gps_max_hdop);
+    if (!quality) {
+      c.rejected[m_gps_invalid] += 1;
+      continue;
+    }
+    c.accepted[m_gps_invalid] += 1;
+    const double dt = t_node - e.t_epoch_s;
+    {  // horizontal position
+      const double sh = std::max(prm.gps_min_position_sigma_m, f.hdop.value_or(3.0) * prm.gps_uere_m);
+      Eigen::Matrix<double, 2, 15> H = Eigen::Matrix<double, 2, 15>::Zero();
+      H.block<2, 2>(0, ip) = Eigen::Matrix2d::Identity();
+      H.block<2, 2>(0, iv) = -dt * Eigen::Matrix2d::Identity();
+      const Eigen::Vector2d r = e.ned_m->head<2>() - (x.p - x.v * dt).head<2>();
+      count<2>(c, m_gps_position, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sh * sh, prm.gps_gate_chi2));
+    }
+    {  // altitude (stored from an earlier epoch by firmware 1: gps_altitude_lag_s)
+      const double dta = dt + prm.gps_altitude_lag_s;
+      const double sv = std::max(prm.gps_min_position_sigma_m,
+                                 f.vdop.value_or(2.0 * f.hdop.value_or(3.0)) * prm.gps_uere_m);
+      Eigen::Matrix<double, 1, 15> H = Eigen::Matrix<double, 1, 15>::Zero();
+      H(0, ip + 2) = 1.0;
+      H(0, iv + 2) = -dta;
+      Eigen::Matrix<double, 1, 1> r(e.ned_m->z() - (x.p.z() - x.v.z() * dta));
+      count<1>(c, m_gps_altitude, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(sv * sv), prm.gps_gate_chi2));
+    }
+    if (f.speed_mps && f.course_deg) {  // horizontal velocity from speed and course
+      const double s = *f.speed_mps, crs = *f.course_deg * rad;
+      const double sig = std::max(prm.gps_velocity_sigma_mps, s < 1.0 ? 1.0 - s + prm.gps_velocity_sigma_mps : 0.0);
+      Eigen::Matrix<double, 2, 15> H = Eigen::Matrix<double, 2, 15>::Zero();
+      H.block<2, 2>(0, iv) = Eigen::Matrix2d::Identity();
+      const Eigen::Vector2d z(s * std::cos(crs), s * std::sin(crs));
+      const Eigen::Vector2d r = z - (x.v - blk.accel_ned_mps2 * dt).head<2>();
+      count<2>(c, m_gps_velocity, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sig * sig, prm.gps_gate_chi2));
+    }
+  }
+}
+
+// Rest: every sample's bias-corrected rate small and |f| steady.
+bool detect_rest(const Prepared& in, const NavParams& prm, const BlockSummary& blk, const Nominal& x) {
+  if (blk.pulse_hold) return false;
+  double sum = 0.0, sum2 = 0.0;
+  const double n = static_cast<double>(blk.last - blk.first + 1);
+  for (std::size_t i = blk.first; i <= blk.last; ++i) {
+    if ((in.gyro[i] - x.bg).norm() > prm.rest_gyro_rads) return false;
+    const double a = (in.accel[i] - x.ba).norm();
+    sum += a;
+    sum2 += a * a;
+  }
+  const double var = std::max(0.0, sum2 / n - (sum / n) * (sum / n));
+  return n >= 2 && std::sqrt(var) <= prm.rest_accel_std_mps2;
+}
+
+void rest_updates(const Prepared& in, const NavParams& prm, const BlockSummary& blk, Nominal& x,
+                  Cov& P, Counts& c) {
+  {
+    Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
+    H.block<3, 3>(0, iv) = Mat3::Identity();
+    const Vec3 r = -x.v;
+    const double s2 = prm.zupt_sigma_mps * prm.zupt_sigma_mps;
+    count<3>(c, m_zupt, kalman_update<3>(x, P, r, H, Mat3::Identity() * s2, 1e9));
+  }
+  Vec3 w = Vec3::Zero();
+  for (std::size_t i = blk.first; i <= blk.last; ++i) w += in.gyro[i];
+  w /= static_cast<double>(blk.last - blk.first + 1);
+  const Vec3 earth_body = x.q.toRotationMatrix().transpose() * in.earth.rate_ned_rads;
+  Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
+  H.block<3, 3>(0, ibg) = Mat3::Identity();
+  const Vec3 r = w - earth_body - x.bg;
+  const double s2 = prm.zaru_sigma_rads * prm.zaru_sigma_rads;
+  count<3>(c, m_zaru, kalman_update<3>(x, P, r, H, Mat3::Identity() * s2, 1e9));
+}
+
+// No lateral / vertical velocity in the body frame: v_b = R' v, H_theta = [v_b]x, H_v = R'.
+void nhc_update(const Prepared& in, const NavParams& prm, const BlockSummary& blk, Nominal& x,
+                Cov& P, Counts& c) {
+  if (blk.pulse_hold || x.v.norm() < prm.nhc_min_speed_mps) return;
+  Vec3 f = Vec3::Zero(), w = Vec3::Zero();
+  for (std::size_t i = blk.first; i <= blk.last; ++i) {
+    f += in.accel[i] - x.ba;
+    w += in.gyro[i] - x.bg;
+  }
+  const double n = static_cast<double>(blk.last - blk.first + 1);
+  if (std::abs(f.y() / n) > prm.nhc_max_lateral_accel_mps2 || std::abs(w.z() / n) > prm.nhc_max_yaw_rate_rads) {
+    c.rejected[m_nhc] += 1;
+    return;
+  }
+  const Mat3 rt = x.q.toRotationMatrix().transpose();
+  const Vec3 vb = rt * x.v;
+  const Mat3 h_theta = skew(vb);
+  Eigen::Matrix<double, 2, 15> H = Eigen::Matrix<double, 2, 15>::Zero();
+  H.block<2, 3>(0, ia) = h_theta.bottomRows<2>();
+  H.block<2, 3>(0, iv) = rt.bottomRows<2>();
+  const Eigen::Vector2d r = -vb.tail<2>();
+  const double s2 = prm.nhc_sigma_mps * prm.nhc_sigma_mps;
+  count<2>(c, m_nhc, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * s2, 50.0));
+}
+
+// Tilt-compensated magnetometer heading (true north via the reference field's declination),
+// gated on |m| and dip against the reference field. H: d(heading)/d(local attitude error).
+void mag_update(const Prepared& in, const NavParams& prm, const BlockSummary& blk, Nominal& x,
+                Cov& P, Counts& c) {
+  if (!prm.use_magnetometer || !in.field_ned_uT || blk.pulse_hold) return;
+  Vec3 m = Vec3::Zero();
+  for (std::size_t i = blk.first; i <= blk.last; ++i) {
+    if (in.mag_bad[i]) {
+      c.rejected[m_mag_heading] += 1;
+      return;
+    }
+    m += in.mag[i];
+  }
+  m /= static_cast<double>(blk.last - blk.first + 1);
+  const Vec3& ref = *in.field_ned_uT;
+  const Mat3 R = x.q.toRotationMatrix();
+  const Vec3 m_ned = R * m;  // tilt compensation with the current attitude
+  const double dip = std::atan2(m_ned.z(), m_ned.head<2>().norm());
+  const double ref_dip = std::atan2(ref.z(), ref.head<2>().norm());
+  if (std::abs(m.norm() / ref.norm() - 1.0) > prm.mag_field_tolerance ||
+      std::abs(dip - ref_dip) > prm.mag_dip_tolerance_deg * rad) {
+    c.rejected[m_mag_heading] += 1;
+    return;
+  }
+  // Heading error = rotation about NED down that takes the measured horizontal field onto the
+  // reference one.
+  const double psi_err = wrap_pi(std::atan2(ref.y(), ref.x()) - std::atan2(m_ned.y(), m_ned.x()));
+  const double roll = std::atan2(R(2, 1), R(2, 2));
+  const double pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+  Eigen::Matrix<double, 1, 15> H = Eigen::Matrix<double, 1, 15>::Zero();
+  H(0, ia + 1) = std::sin(roll) / std::cos(pitch);
+  H(0, ia + 2) = std::cos(roll) / std::cos(pitch);
+  const double s = prm.mag_heading_sigma_deg * rad;
+  Eigen::Matrix<double, 1, 1> r(psi_err);
+  count<1>(c, m_mag_heading, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(s * s), 16.0));
+}
+
+}  // namespace
+
+bool update_node(const Prepared& in, const NavParams& prm, const BlockSummary& blk,
+                 std::size_t& next_gps, double t_node, Nominal& x, Cov& P, Counts& c) {
+  gps_updates(in, prm, blk, next_gps, t_node, x, P, c);
+  const bool rest = detect_rest(in, prm, blk, x);
+  if (rest) {
+    rest_updates(in, prm, blk, x, P, c);
+  } else {
+    nhc_update(in, prm, blk, x, P, c);
+  }
+  mag_update(in, prm, blk, x, P, c);
+  return rest;
+}
+
+}  // namespace bbx::nav::detail

@@ -1,0 +1,79 @@
+#pragma once
+// The navigator's input after setup (navigate.cpp): body-frame samples with their clip/pulse
+// marks, GPS epochs in the local frame, the Earth and field references, the initial state.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <bbx/nav/navigate.hpp>
+#include <bbx/nav/wgs84.hpp>
+
+#include "eskf.hpp"
+
+namespace bbx::nav::detail {
+
+enum Meas : int {
+  m_gps_position, m_gps_altitude, m_gps_velocity, m_gps_invalid, m_mag_heading, m_zupt, m_zaru,
+  m_nhc, m_count
+};
+inline constexpr std::array<const char*, m_count> meas_names{
+    "gps_position", "gps_altitude", "gps_velocity", "gps_fix_quality", "mag_heading",
+    "zero_velocity", "zero_rate", "non_holonomic"};
+
+struct GpsEpoch {
+  double t_epoch_s = 0.0;
+  GpsFix fix;
+  std::optional<Vec3> ned_m;  ///< valid fix with lat/lon/alt in the local frame
+};
+
+struct Prepared {
+  std::vector<double> t_s;
+  std::vector<std::uint32_t> index;
+  std::vector<Vec3> gyro, accel, mag;  ///< body frame, calibrated
+  std::vector<std::uint8_t> clipped, pulse, mag_bad;
+  Earth earth;
+  std::vector<GpsEpoch> gps;  ///< sorted by t_epoch_s
+  std::optional<Vec3> field_ned_uT;  ///< reference field (true-north NED) for the mag gates
+  Nominal x0;
+  Cov p0 = Cov::Identity();
+};
+
+struct Node {
+  std::size_t sample = 0;   ///< IMU sample index of the node
+  Nominal predicted, filtered;
+  Cov p_pred = Cov::Zero(), p_filt = Cov::Zero(), phi = Cov::Identity();  ///< phi: previous -> this
+  bool rest = false;
+};
+
+struct Counts {
+  std::array<std::size_t, m_count> accepted{}, rejected{};
+};
+
+struct ForwardRun {
+  std::vector<Node> nodes;
+  std::vector<Nominal> states;       ///< per sample (after the node's updates at node samples)
+  std::vector<std::size_t> node_of;  ///< per sample: node whose P_filt describes it
+  Counts counts;
+};
+
+[[nodiscard]] ForwardRun run_forward(const Prepared& in, const NavParams& params);
+
+/// Smoothed nominal state per sample plus the smoothed covariance per node.
+struct SmoothedRun {
+  std::vector<Nominal> states;
+  std::vector<Cov> p_nodes;
+  std::size_t fallbacks = 0;
+};
+[[nodiscard]] SmoothedRun run_smoother(const Prepared& in, const ForwardRun& fwd);
+
+/// Measurement updates at one node (measurements.cpp). `block` = samples since the last node.
+struct BlockSummary {
+  std::size_t first = 0, last = 0;  ///< sample range (inclusive) of the block
+  bool pulse_hold = false;          ///< a pulse sample within pulse_hold_s before the node
+  Vec3 accel_ned_mps2 = Vec3::Zero();  ///< mean kinematic acceleration over the block
+};
+bool update_node(const Prepared& in, const NavParams& params, const BlockSummary& block,
+                 std::size_t& next_gps, double t_node, Nominal& x, Cov& P, Counts& counts);
+
+}  // namespace bbx::nav::detail
