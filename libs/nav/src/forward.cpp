@@ -8,13 +8,13 @@
 namespace bbx::nav::detail {
 namespace {
 
-Cov process_noise(const NavParams& prm, double T, std::size_t clipped) {
+Cov process_noise(const NavParams& prm, double T, std::size_t clipped, double rotation_rad) {
   Cov Q = Cov::Zero();
   const double sg2 = prm.gyro_noise_rads_rthz * prm.gyro_noise_rads_rthz;
   const double sa2 = prm.accel_noise_mps2_rthz * prm.accel_noise_mps2_rthz;
   const double sc2 = static_cast<double>(clipped) * prm.clipped_velocity_sigma_mps * prm.clipped_velocity_sigma_mps;
   for (int k = 0; k < 3; ++k) {
-    Q(ia + k, ia + k) = sg2 * T;
+    Q(ia + k, ia + k) = sg2 * T + std::pow(prm.gyro_scale_uncertainty * rotation_rad, 2);
     Q(iv + k, iv + k) = sa2 * T + sc2;
     Q(ip + k, ip + k) = sa2 * T * T * T / 3.0 + sc2 * T * T / 4.0;
     Q(iv + k, ip + k) = Q(ip + k, iv + k) = sa2 * T * T / 2.0 + sc2 * T / 2.0;
@@ -65,12 +65,14 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
     bt.reset(x.q.toRotationMatrix());
     const Vec3 v_start = x.v;
     std::size_t clipped = 0;
+    double rotation = 0.0;
     for (std::size_t i = first; i <= last; ++i) {
       const double dt = in.t_s[i] - in.t_s[i - 1];
       const Vec3 w = 0.5 * (in.gyro[i - 1] + in.gyro[i]);
       const Vec3 f = 0.5 * (in.accel[i - 1] + in.accel[i]);
       bt.add(x.q.toRotationMatrix(), f - x.ba, dt);
       integrate(x, w, f, dt, in.earth);
+      rotation += (w - x.bg).norm() * dt;
       if (in.clipped[i]) ++clipped;
       if (in.pulse[i]) last_pulse_t = in.t_s[i];
       out.states[i] = x;
@@ -79,7 +81,7 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
     Node node;
     node.sample = last;
     node.phi = bt.phi(x.q.toRotationMatrix());
-    P = node.phi * P * node.phi.transpose() + process_noise(prm, bt.duration_s(), clipped);
+    P = node.phi * P * node.phi.transpose() + process_noise(prm, bt.duration_s(), clipped, rotation);
     node.predicted = x;
     node.p_pred = P;
     BlockSummary b{first, last, in.t_s[last] - last_pulse_t <= prm.pulse_hold_s,

@@ -71,13 +71,20 @@ void initial_state(Setup& s, const NavParams& prm) {
   const double sp = g0 ? 5.0 + sv * std::abs(g0->t_epoch_s - t0) : 100.0;
 
   p.p0 = Cov::Zero();
+  // The accelerometer tilt assumes a zero accel bias: its error is correlated with the bias error,
+  // dtheta = -[g_b]x dba / g^2 (from f = -R' g + b_a), plus an uncorrelated part (motion, noise).
+  const Vec3 g_b = p.x0.q.conjugate() * p.earth.gravity_ned_mps2;
+  const Mat3 J = -skew(g_b) / g_b.squaredNorm();
+  const Mat3 Pba = Mat3::Identity() * std::pow(prm.initial_accel_bias_sigma_mps2, 2);
   const double st = prm.initial_tilt_sigma_deg * rad;
-  // Local attitude error: tilt about body x/y, heading mostly about body z for small tilt.
-  p.p0.block<3, 3>(ia, ia) = Vec3(st * st, st * st, heading_sigma * heading_sigma).asDiagonal();
+  p.p0.block<3, 3>(ia, ia) = J * Pba * J.transpose();
+  p.p0.block<3, 3>(ia, ia) += Vec3(st * st, st * st, heading_sigma * heading_sigma).asDiagonal().toDenseMatrix();
+  p.p0.block<3, 3>(ia, iba) = J * Pba;
+  p.p0.block<3, 3>(iba, ia) = (J * Pba).transpose();
   p.p0.block<3, 3>(iv, iv) = Mat3::Identity() * sv * sv;
   p.p0.block<3, 3>(ip, ip) = Mat3::Identity() * sp * sp;
   p.p0.block<3, 3>(ibg, ibg) = Mat3::Identity() * std::pow(prm.initial_gyro_bias_sigma_rads, 2);
-  p.p0.block<3, 3>(iba, iba) = Mat3::Identity() * std::pow(prm.initial_accel_bias_sigma_mps2, 2);
+  p.p0.block<3, 3>(iba, iba) = Pba;
 }
 
 }  // namespace bbx::nav::detail

@@ -148,14 +148,14 @@ void mag_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
     c.rejected[m_mag_heading] += 1;
     return;
   }
-  // Heading error = rotation about NED down that takes the measured horizontal field onto the
-  // reference one.
+  // Residual: azimuth of the reference horizontal field minus that of the measured field rotated
+  // into NED. ref = R Exp(dtheta) m ~ m_ned - R [m]x dtheta, so H = -grad(azimuth)(m_ned) R [m]x:
+  // it carries the tilt dependence of the tilt-compensated heading as well (docs/nav.md).
   const double psi_err = wrap_pi(std::atan2(ref.y(), ref.x()) - std::atan2(m_ned.y(), m_ned.x()));
-  const double roll = std::atan2(R(2, 1), R(2, 2));
-  const double pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+  const double h2 = m_ned.head<2>().squaredNorm();
+  const Eigen::RowVector3d grad(-m_ned.y() / h2, m_ned.x() / h2, 0.0);
   Eigen::Matrix<double, 1, 15> H = Eigen::Matrix<double, 1, 15>::Zero();
-  H(0, ia + 1) = std::sin(roll) / std::cos(pitch);
-  H(0, ia + 2) = std::cos(roll) / std::cos(pitch);
+  H.block<1, 3>(0, ia) = -grad * R * skew(m);
   const double s = prm.mag_heading_sigma_deg * rad;
   Eigen::Matrix<double, 1, 1> r(psi_err);
   count<1>(c, m_mag_heading, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(s * s), 16.0));

@@ -18,6 +18,7 @@ std::vector<std::string> NavParams::validate() const {
   check(e, "gyro_noise_rads_rthz", gyro_noise_rads_rthz, 1e-6, 0.1);
   check(e, "accel_noise_mps2_rthz", accel_noise_mps2_rthz, 1e-5, 1.0);
   check(e, "gyro_bias_walk_rads_rts", gyro_bias_walk_rads_rts, 0.0, 1e-2);
+  check(e, "gyro_scale_uncertainty", gyro_scale_uncertainty, 0.0, 0.1);
   check(e, "accel_bias_walk_mps2_rts", accel_bias_walk_mps2_rts, 0.0, 1.0);
   check(e, "initial_tilt_sigma_deg", initial_tilt_sigma_deg, 0.01, 45.0);
   check(e, "initial_heading_sigma_deg", initial_heading_sigma_deg, 0.01, 90.0);

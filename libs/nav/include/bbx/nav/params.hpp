@@ -17,10 +17,13 @@ struct NavParams {
   double accel_noise_mps2_rthz = 0.03;        ///< white specific-force noise incl. vibration; 1e-4..1
   double gyro_bias_walk_rads_rts = 2e-5;      ///< gyro bias random walk; 0..1e-2
   double accel_bias_walk_mps2_rts = 2e-4;     ///< accel bias random walk; 0..1
+  /// Relative uncertainty of the gyro scale factor / cross-axis terms (not calibrated: bbx::calib
+  /// fits the bias only): adds (k |rotation of the block|)^2 to the attitude variance; 0..0.1.
+  double gyro_scale_uncertainty = 0.01;
   bool earth_rotation = true;                 ///< gyros sense the Earth rate (a simulator may not)
 
   // Initial uncertainty (1 sigma).
-  double initial_tilt_sigma_deg = 3.0;
+  double initial_tilt_sigma_deg = 1.0;  ///< beyond the part explained by the accel bias
   double initial_heading_sigma_deg = 15.0;
   double initial_velocity_sigma_mps = 1.0;
   double initial_gyro_bias_sigma_rads = 5e-3;  ///< residual after calibration (0.3 dps)

@@ -1,0 +1,56 @@
+// Acceptance 1-3 on the navigation drives (testdata/scenarios/nav_*.json) through the offline
+// simulator: accuracy against truth after the first 10 s, smoother vs forward filter, Madgwick's
+// tilt beside, attitude NEES. The figures are printed so the closing note can quote them.
+#include <algorithm>
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include "sim_drive.hpp"
+
+namespace {
+
+class Drives : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Drives, AccuracyAgainstTruth) {
+  const auto d = navtest::simulate_drive(GetParam());
+  bbx::nav::NavInput in{d.calibrated, d.gps, d.scenario.body_from_mpu, d.scenario.earth.gravity_mps2};
+  const auto r = bbx::nav::navigate(in, navtest::sim_params());
+  const auto s = navtest::compare(d, r.smoothed);
+  const auto f = navtest::compare(d, r.forward);
+  const auto mw = navtest::madgwick_tilt(d);
+  std::cout << navtest::describe("smoothed", s) << "\n" << navtest::describe("forward ", f) << "\n"
+            << "gps fixes alone: " << navtest::gps_position_rms_m(d, navtest::sim_params().gps_latency_s) << " m rms\n"
+            << "madgwick: roll " << mw.roll_rms_deg << "/" << mw.roll_max_deg << " pitch " << mw.pitch_rms_deg
+            << "/" << mw.pitch_max_deg << "\n";
+  for (const auto& c : r.counts) std::cout << "  " << c.name << " " << c.accepted << "/" << c.rejected << "\n";
+  EXPECT_LE(s.roll_rms_deg, 1.0);
+  EXPECT_LE(s.pitch_rms_deg, 1.0);
+  EXPECT_LE(s.roll_max_deg, 2.0);
+  EXPECT_LE(s.pitch_max_deg, 2.0);
+  EXPECT_LE(s.heading_rms_deg, 1.0);
+  EXPECT_LE(s.speed_rms_kmh, 0.3);
+  EXPECT_LE(s.speed_max_kmh, 1.0);
+  // The simulated receiver's error is a 30 s Gauss-Markov process (1.5 m per axis): it cannot be
+  // averaged away inside one drive, so the bound is 3 m or the fixes' own RMS if that is larger.
+  const double gps_rms = navtest::gps_position_rms_m(d, navtest::sim_params().gps_latency_s);
+  EXPECT_LE(s.position_rms_m, std::max(3.0, gps_rms));
+  // Acceptance 2: the smoother's speed beats the forward filter's.
+  EXPECT_LE(s.speed_rms_kmh, f.speed_rms_kmh);
+  // Biases against the simulator's truth (calibration removed the constant part; what remains is
+  // the random walk), body frame, at the end of the drive.
+  const std::size_t last = r.smoothed.size() - 1;
+  const Eigen::Vector3d bg_true = d.scenario.body_from_mpu * (d.sim.gyro_bias_rads[last] - d.sim.errors.gyro.bias_rads);
+  const Eigen::Vector3d ba_true = d.scenario.body_from_mpu * (d.sim.accel_offset_mps2[last] - d.sim.errors.accel.offset_mps2);
+  const double bg_err = (r.smoothed[last].gyro_bias_body_rads - bg_true).norm();
+  const double ba_err = (r.smoothed[last].accel_bias_body_mps2 - ba_true).norm();
+  std::cout << "bias error: gyro " << bg_err * 180.0 / 3.14159265358979 << " dps, accel " << ba_err << " m/s^2\n";
+  EXPECT_LE(bg_err, 0.02 / 57.3);  // 0.02 dps
+  EXPECT_LE(ba_err, 0.1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Nav, Drives,
+                         ::testing::Values("nav_launch_0_100", "nav_hard_braking", "nav_roundabout",
+                                           "nav_hill_climb", "nav_gps_outage_turn"));
+
+}  // namespace

@@ -1,0 +1,43 @@
+#pragma once
+// Test harness: a scenario run through the offline simulator, calibrated with the simulator's true
+// errors, its NMEA turned into GPS records the way firmware 1 stores them (RMC of the epoch with
+// the previous epoch's GGA/GSA, stamped with the sample at the RMC's last byte), navigated, and
+// compared with the truth. Metrics are over t >= 10 s.
+#include <string>
+#include <vector>
+
+#include <bbx/nav/navigate.hpp>
+#include <bbx/sim/scenario.hpp>
+#include <bbx/sim/simulate.hpp>
+
+namespace navtest {
+
+struct Drive {
+  bbx::sim::Scenario scenario;
+  bbx::sim::SimResult sim;
+  std::vector<bbx::parse::ImuSample> calibrated;
+  std::vector<bbx::nav::GpsFix> gps;
+};
+
+/// name: file in testdata/scenarios. earth_rotation off: libs/sim does not model it.
+Drive simulate_drive(const std::string& name, std::uint64_t seed = 0);
+std::vector<bbx::nav::GpsFix> firmware1_gps(const bbx::sim::SimResult& sim, const bbx::sim::Scenario& s);
+bbx::nav::NavParams sim_params();
+
+struct Metrics {
+  double roll_rms_deg = 0, roll_max_deg = 0, pitch_rms_deg = 0, pitch_max_deg = 0;
+  double heading_rms_deg = 0, heading_max_deg = 0;
+  double speed_rms_kmh = 0, speed_max_kmh = 0;
+  double position_rms_m = 0;
+  double nees_mean = 0;           ///< attitude NEES averaged over samples (expected 3)
+  double nees_inside_95 = 0;      ///< fraction of samples with NEES <= chi2(3, 0.95) = 7.815
+};
+
+Metrics compare(const Drive& d, const std::vector<bbx::nav::NavSample>& est, double t_from_s = 10.0);
+/// Madgwick MARG (libs/fusion, seed alignment) roll/pitch errors of the vehicle on the same data.
+Metrics madgwick_tilt(const Drive& d, double t_from_s = 10.0);
+/// RMS horizontal error of the GPS fixes themselves against truth at their epochs (t >= t_from_s).
+double gps_position_rms_m(const Drive& d, double latency_s, double t_from_s = 10.0);
+std::string describe(const std::string& name, const Metrics& m);
+
+}  // namespace navtest
