@@ -37,6 +37,7 @@ add_subdirectory(libs/sim)
 add_subdirectory(libs/calib)
 add_subdirectory(libs/fusion)
 add_subdirectory(libs/nav)
+add_subdirectory(libs/vehicle)
 
 add_subdirectory(apps)
 
