@@ -3,7 +3,7 @@
 // GPS speeds and a_lat the mean of v * yaw rate (gyro about down). Writing the plane as complex
 // numbers (basis e1, e2 = down x e1), y = i x, so h_k = (a_long + i a_lat)_k e^{i phi}: the
 // least-squares phase is arg sum h_k conj(a_k). A slope adds g sin(pitch) along x, which keeps the
-// direction (only the scale moves).
+// direction unless the car turns on a slope: the grade is removed with the gyro pitch (below).
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -31,7 +31,13 @@ std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample
   const Eigen::Vector3d e1 = (ref - down_mpu * down_mpu.dot(ref)).normalized();
   const Eigen::Vector3d e2 = down_mpu.cross(e1);
   const auto& fixes = speed.fixes();
-  std::vector<C> hs, as;
+  struct Interval {
+    C h;             ///< mean horizontal specific force (plane coordinates)
+    C a;             ///< (dv/dt, mean v r)
+    std::size_t i0;  ///< first sample
+    std::size_t n;
+  };
+  std::vector<Interval> iv;
   for (std::size_t k = 0; k + 1 < fixes.size(); ++k) {
     const auto& fa = fixes[k];
     const auto& fb = fixes[k + 1];
@@ -42,6 +48,7 @@ std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample
     }
     auto it = std::lower_bound(s.begin(), s.end(), fa.t_s,
                                [](const parse::ImuSample& x, double t) { return x.t_s < t; });
+    const auto i0 = static_cast<std::size_t>(it - s.begin());
     C h{0.0, 0.0};
     double lat = 0.0;
     std::size_t n = 0;
@@ -58,29 +65,53 @@ std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample
       lat += v * it->gyro_rads.dot(down_mpu);
       ++n;
     }
-    // Expect about dt * 100 samples; an interval with holes is not used.
+    // An interval with holes or a crash pulse is not used.
     if (!clean || n < 10) {
       ++ev.gps_intervals_skipped;
       continue;
     }
     const auto nd = static_cast<double>(n);
-    hs.push_back(h / nd);
-    as.push_back(C((fb.speed_mps - fa.speed_mps) / dt, lat / nd));
+    iv.push_back({h / nd, C((fb.speed_mps - fa.speed_mps) / dt, lat / nd), i0, n});
   }
-  C c{0.0, 0.0};
+  ev.gps_intervals = iv.size();
   double excitation = 0.0;
-  for (std::size_t k = 0; k < hs.size(); ++k) {
-    c += hs[k] * std::conj(as[k]);
-    excitation += std::norm(as[k]);
-  }
-  ev.gps_intervals = hs.size();
+  for (const Interval& x : iv) excitation += std::norm(x.a);
   ev.excitation_mps2sq = excitation;
-  if (hs.size() < 3 || excitation < p.min_excitation_mps2sq || std::abs(c) == 0.0) return std::nullopt;
-  const C rot = c / std::abs(c);
-  const double scale = std::abs(c) / excitation;
+  if (iv.size() < 3 || excitation < p.min_excitation_mps2sq) return std::nullopt;
+  // Road grade adds g sin(pitch) along x; on a turn it would rotate the fit. Pitch is integrated
+  // from the gyro about the current y axis, zero at every stop (the level-ground assumption of
+  // "down"), and removed; two refinements converge.
+  std::vector<double> grade(iv.size(), 0.0);
+  C rot{1.0, 0.0};
+  double scale = 1.0;
+  for (int pass = 0; pass < 3; ++pass) {
+    C c{0.0, 0.0};
+    for (std::size_t k = 0; k < iv.size(); ++k) c += (iv[k].h - rot * grade[k]) * std::conj(iv[k].a);
+    if (std::abs(c) == 0.0) return std::nullopt;
+    rot = c / std::abs(c);
+    scale = std::abs(c) / excitation;
+    const Eigen::Vector3d x = rot.real() * e1 + rot.imag() * e2;
+    const Eigen::Vector3d y = down_mpu.cross(x);
+    double pitch = 0.0;
+    std::size_t next = 0;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < s.size() && next < iv.size(); ++i) {
+      if (i > 0 && std::isfinite(s[i].t_s) && std::isfinite(s[i - 1].t_s)) {
+        const double dt = s[i].t_s - s[i - 1].t_s;
+        if (dt > 0.0 && dt < 0.1) pitch += s[i].gyro_rads.dot(y) * dt;
+      }
+      if (const auto v = speed.at(s[i].t_s); v && *v < p.rest_speed_max_mps) pitch = 0.0;
+      if (i >= iv[next].i0) sum += p.gravity_mps2 * std::sin(pitch);
+      if (i + 1 == iv[next].i0 + iv[next].n) {
+        grade[next] = sum / static_cast<double>(iv[next].n);
+        sum = 0.0;
+        ++next;
+      }
+    }
+  }
   double r2 = 0.0;
-  for (std::size_t k = 0; k < hs.size(); ++k) r2 += std::norm(hs[k] - scale * rot * as[k]);
-  const double dof = 2.0 * static_cast<double>(hs.size()) - 2.0;
+  for (std::size_t k = 0; k < iv.size(); ++k) r2 += std::norm(iv[k].h - rot * grade[k] - scale * rot * iv[k].a);
+  const double dof = 2.0 * static_cast<double>(iv.size()) - 2.0;
   const double sigma_axis = std::sqrt(r2 / dof);  // per complex component
   ev.accel_scale = scale;
   ev.residual_rms_mps2 = sigma_axis;
