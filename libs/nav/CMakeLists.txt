@@ -10,6 +10,7 @@ add_library(bbx_nav
   src/gps_fix.cpp
   src/init.cpp
   src/measurements.cpp
+  src/nav_output.cpp
   src/navigate.cpp
   src/params.cpp
   src/query.cpp
@@ -22,5 +23,5 @@ add_library(bbx::nav ALIAS bbx_nav)
 target_include_directories(bbx_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(bbx_nav PUBLIC cxx_std_20)
-target_link_libraries(bbx_nav PUBLIC bbx::parse Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(bbx_nav PUBLIC bbx::parse Eigen3::Eigen PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 bbx_target_warnings(bbx_nav)

@@ -65,8 +65,11 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
 }
 
 // Rest: every sample's bias-corrected rate small and |f| steady.
-bool detect_rest(const Prepared& in, const NavParams& prm, const BlockSummary& blk, const Nominal& x) {
+bool detect_rest(const Prepared& in, const NavParams& prm, const BlockSummary& blk, const Nominal& x,
+                 const Cov& P) {
   if (blk.pulse_hold) return false;
+  const double speed_sigma = std::sqrt(std::max(0.0, P.block<3, 3>(iv, iv).trace()));
+  if (x.v.norm() > std::max(prm.rest_max_speed_mps, 3.0 * speed_sigma)) return false;
   double sum = 0.0, sum2 = 0.0;
   const double n = static_cast<double>(blk.last - blk.first + 1);
   for (std::size_t i = blk.first; i <= blk.last; ++i) {
@@ -166,7 +169,7 @@ void mag_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
 bool update_node(const Prepared& in, const NavParams& prm, const BlockSummary& blk,
                  std::size_t& next_gps, double t_node, Nominal& x, Cov& P, Counts& c) {
   gps_updates(in, prm, blk, next_gps, t_node, x, P, c);
-  const bool rest = detect_rest(in, prm, blk, x);
+  const bool rest = detect_rest(in, prm, blk, x, P);
   if (rest) {
     rest_updates(in, prm, blk, x, P, c);
   } else {

@@ -40,6 +40,7 @@ std::vector<std::string> NavParams::validate() const {
   if (declination_deg) check(e, "declination_deg", *declination_deg, -180.0, 180.0);
   check(e, "rest_gyro_rads", rest_gyro_rads, 0.0, 1.0);
   check(e, "rest_accel_std_mps2", rest_accel_std_mps2, 0.0, 5.0);
+  check(e, "rest_max_speed_mps", rest_max_speed_mps, 0.0, 10.0);
   check(e, "zupt_sigma_mps", zupt_sigma_mps, 1e-4, 1.0);
   check(e, "zaru_sigma_rads", zaru_sigma_rads, 1e-6, 0.1);
   check(e, "nhc_min_speed_mps", nhc_min_speed_mps, 0.0, 50.0);

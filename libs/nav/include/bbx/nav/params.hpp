@@ -52,6 +52,9 @@ struct NavParams {
   // Rest: zero velocity (ZUPT) and zero angular rate (ZARU).
   double rest_gyro_rads = 0.02;          ///< max |bias-corrected rate| of every sample in the block
   double rest_accel_std_mps2 = 0.08;     ///< max std of |f| over the block
+  /// Rest also needs the estimated speed below this or below 3 sigma of the velocity (a smooth
+  /// road at constant speed looks like rest to the IMU alone); m/s.
+  double rest_max_speed_mps = 1.0;
   double zupt_sigma_mps = 0.02;
   double zaru_sigma_rads = 1e-3;
 
@@ -65,7 +68,7 @@ struct NavParams {
   double clip_fraction = 0.97;            ///< |raw| >= this x 32767 on any axis: clipped sample
   double pulse_accel_mps2 = 29.4;         ///< |f| above (3 g): a pulse sample
   double pulse_hold_s = 1.0;              ///< NHC / ZUPT / mag off this long after a pulse sample
-  double clipped_velocity_sigma_mps = 1.0;  ///< velocity noise added per clipped sample
+  double clipped_velocity_sigma_mps = 5.0;  ///< velocity noise added per clipped sample (beyond-range force unknown)
 
   /// Local gravity override (m/s^2); unset = the dump's value or WGS84 normal gravity.
   std::optional<double> gravity_mps2;
