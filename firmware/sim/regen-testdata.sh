@@ -26,6 +26,11 @@ simulation_2|testdata/scenarios/simulation_2.json|--serial 91:x
 city_drive_frontal_crash|testdata/scenarios/city_drive_frontal_crash.json|
 side_impact|testdata/scenarios/side_impact.json|
 rollover|testdata/scenarios/rollover.json|--serial 27:x
+nav_launch_0_100|testdata/scenarios/nav_launch_0_100.json|--serial 55:x
+nav_hard_braking|testdata/scenarios/nav_hard_braking.json|--serial 46:x
+nav_roundabout|testdata/scenarios/nav_roundabout.json|--serial 51:x
+nav_hill_climb|testdata/scenarios/nav_hill_climb.json|--serial 72:x
+nav_gps_outage_turn|testdata/scenarios/nav_gps_outage_turn.json|--serial 55:x
 TABLE
 }
 
