@@ -13,7 +13,7 @@
 namespace {
 
 struct Input {
-  std::vector<bbx::parse::ImuSample> samples;
+  std::vector<bbx::imu::ImuSample> samples;
   std::vector<bbx::nav::GpsFix> gps;
   Eigen::Matrix3d body_from_mpu;
 };

@@ -20,7 +20,7 @@
 namespace {
 
 // Scenario time of the first mpu_log latch whose accel+gyro raw values equal the sample's.
-std::optional<double> scenario_time_of(const std::string& log_path, const bbx::parse::ImuSample& s) {
+std::optional<double> scenario_time_of(const std::string& log_path, const bbx::imu::ImuSample& s) {
   std::ifstream in(log_path);
   std::string line;
   std::getline(in, line);

@@ -15,7 +15,7 @@ namespace navtest {
 struct Drive {
   bbx::sim::Scenario scenario;
   bbx::sim::SimResult sim;
-  std::vector<bbx::parse::ImuSample> calibrated;
+  std::vector<bbx::imu::ImuSample> calibrated;
   std::vector<bbx::nav::GpsFix> gps;
 };
 

@@ -30,7 +30,7 @@ void check_input(const NavInput& in) {
   }
 }
 
-bool raw_clipped(const parse::RawTriple& r, double fraction) {
+bool raw_clipped(const imu::RawTriple& r, double fraction) {
   const double lim = fraction * 32767.0;
   return std::any_of(r.xyz.begin(), r.xyz.end(), [&](std::int16_t v) { return std::abs(static_cast<double>(v)) >= lim; });
 }
@@ -58,10 +58,10 @@ Setup prepare(const NavInput& input, const NavParams& prm) {
     p.gyro[i] = input.body_from_mpu * q.gyro_rads;
     p.accel[i] = input.body_from_mpu * q.accel_mps2;
     p.mag[i] = body_from_mag * q.mag_uT;
-    p.clipped[i] = (q.flags & parse::flag_accel_saturated) || raw_clipped(q.accel_raw, prm.clip_fraction);
-    const bool gyro_clip = (q.flags & parse::flag_gyro_saturated) || raw_clipped(q.gyro_raw, prm.clip_fraction);
+    p.clipped[i] = (q.flags & imu::flag_accel_saturated) || raw_clipped(q.accel_raw, prm.clip_fraction);
+    const bool gyro_clip = (q.flags & imu::flag_gyro_saturated) || raw_clipped(q.gyro_raw, prm.clip_fraction);
     p.pulse[i] = p.clipped[i] || gyro_clip || p.accel[i].norm() > prm.pulse_accel_mps2;
-    p.mag_bad[i] = (q.flags & parse::flag_mag_overflow) != 0;
+    p.mag_bad[i] = (q.flags & imu::flag_mag_overflow) != 0;
     if (p.clipped[i]) ++s.clipped_samples;
     if (p.pulse[i]) ++s.pulse_samples;
   }

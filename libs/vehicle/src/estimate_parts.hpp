@@ -31,7 +31,7 @@ class GpsSpeed {
   double max_gap_s_;
 };
 
-[[nodiscard]] std::optional<DownEstimate> estimate_down(std::span<const parse::ImuSample> s,
+[[nodiscard]] std::optional<DownEstimate> estimate_down(std::span<const imu::ImuSample> s,
                                                         const GpsSpeed& speed,
                                                         const MountingParams& p,
                                                         MountingEvidence& ev);
@@ -41,7 +41,7 @@ struct ForwardEstimate {
   double sigma_deg = 0.0;
 };
 
-[[nodiscard]] std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample> s,
+[[nodiscard]] std::optional<ForwardEstimate> estimate_forward(std::span<const imu::ImuSample> s,
                                                               const GpsSpeed& speed,
                                                               const Eigen::Vector3d& down_mpu,
                                                               const MountingParams& p,

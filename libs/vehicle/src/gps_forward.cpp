@@ -21,7 +21,7 @@ constexpr double kG0 = 9.80665;
 using C = std::complex<double>;
 }  // namespace
 
-std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample> s,
+std::optional<ForwardEstimate> estimate_forward(std::span<const imu::ImuSample> s,
                                                 const GpsSpeed& speed,
                                                 const Eigen::Vector3d& down_mpu,
                                                 const MountingParams& p, MountingEvidence& ev) {
@@ -47,15 +47,15 @@ std::optional<ForwardEstimate> estimate_forward(std::span<const parse::ImuSample
       continue;
     }
     auto it = std::lower_bound(s.begin(), s.end(), fa.t_s,
-                               [](const parse::ImuSample& x, double t) { return x.t_s < t; });
+                               [](const imu::ImuSample& x, double t) { return x.t_s < t; });
     const auto i0 = static_cast<std::size_t>(it - s.begin());
     C h{0.0, 0.0};
     double lat = 0.0;
     std::size_t n = 0;
     bool clean = true;
     for (; it != s.end() && it->t_s < fb.t_s; ++it) {
-      if ((it->flags & (parse::flag_accel_saturated | parse::flag_gyro_saturated |
-                        parse::flag_index_gap)) != 0 ||
+      if ((it->flags & (imu::flag_accel_saturated | imu::flag_gyro_saturated |
+                        imu::flag_index_gap)) != 0 ||
           it->accel_mps2.norm() > p.exclude_accel_g * kG0) {
         clean = false;
         break;

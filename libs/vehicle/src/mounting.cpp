@@ -52,7 +52,7 @@ std::string_view to_string(MountingMethod m) {
   return "?";
 }
 
-Mounting estimate_mounting(std::span<const parse::ImuSample> samples,
+Mounting estimate_mounting(std::span<const imu::ImuSample> samples,
                            std::span<const parse::GpsRecord> gps, const MountingParams& p) {
   if (const auto e = p.validate(); !e.empty()) throw std::invalid_argument(e.front());
   Mounting m;

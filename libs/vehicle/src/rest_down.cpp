@@ -16,9 +16,9 @@ struct Window {
   double duration_s;
 };
 
-bool usable(const parse::ImuSample& s) {
+bool usable(const imu::ImuSample& s) {
   return std::isfinite(s.t_s) &&
-         (s.flags & (parse::flag_accel_saturated | parse::flag_gyro_saturated)) == 0;
+         (s.flags & (imu::flag_accel_saturated | imu::flag_gyro_saturated)) == 0;
 }
 }  // namespace
 
@@ -55,7 +55,7 @@ std::optional<double> GpsSpeed::at(double t_s) const {
   return v;
 }
 
-std::optional<DownEstimate> estimate_down(std::span<const parse::ImuSample> s, const GpsSpeed& speed,
+std::optional<DownEstimate> estimate_down(std::span<const imu::ImuSample> s, const GpsSpeed& speed,
                                           const MountingParams& p, MountingEvidence& ev) {
   std::vector<Window> windows;
   std::size_t i = 0;

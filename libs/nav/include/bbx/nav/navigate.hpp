@@ -17,14 +17,14 @@
 #include <bbx/nav/geomagnetic.hpp>
 #include <bbx/nav/gps_fix.hpp>
 #include <bbx/nav/params.hpp>
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 
 namespace bbx::nav {
 
 struct NavInput {
   /// Calibrated samples (bbx::calib), chronological, t_s increasing: accel/gyro in the MPU
   /// frame, mag in the AK8963 frame (docs/conventions.md "Sensor frames").
-  std::span<const parse::ImuSample> imu;
+  std::span<const imu::ImuSample> imu;
   std::vector<GpsFix> gps;
   /// Mounting (docs/conventions.md "Mounting in the vehicle"): v_body = body_from_mpu v_mpu.
   Eigen::Matrix3d body_from_mpu = Eigen::Matrix3d::Identity();

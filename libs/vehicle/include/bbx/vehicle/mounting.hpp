@@ -16,7 +16,7 @@
 
 #include <Eigen/Core>
 
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 #include <bbx/parse/records.hpp>
 
 namespace bbx::vehicle {
@@ -96,7 +96,7 @@ struct Mounting {
 /// windows), forward from the least-squares fit of the horizontal specific force, averaged over
 /// each GPS interval, to (dv/dt, v * yaw rate) from the GPS speed and the gyro (docs/vehicle.md).
 /// Works for any rotation. Never throws on data; throws std::invalid_argument on invalid params.
-[[nodiscard]] Mounting estimate_mounting(std::span<const parse::ImuSample> samples,
+[[nodiscard]] Mounting estimate_mounting(std::span<const imu::ImuSample> samples,
                                          std::span<const parse::GpsRecord> gps,
                                          const MountingParams& params = {});
 
