@@ -39,6 +39,7 @@ add_subdirectory(libs/calib)
 add_subdirectory(libs/fusion)
 add_subdirectory(libs/vehicle)
 add_subdirectory(libs/event)
+add_subdirectory(libs/nav)
 
 add_subdirectory(apps)
 

@@ -31,6 +31,11 @@ oblique_impact|testdata/scenarios/oblique_impact.json|
 two_events|testdata/scenarios/two_events.json|
 bump_below_threshold|testdata/scenarios/bump_below_threshold.json|
 unusual_mounting|testdata/scenarios/unusual_mounting.json|
+nav_launch_0_100|testdata/scenarios/nav_launch_0_100.json|--serial 55:x
+nav_hard_braking|testdata/scenarios/nav_hard_braking.json|--serial 46:x
+nav_roundabout|testdata/scenarios/nav_roundabout.json|--serial 51:x
+nav_hill_climb|testdata/scenarios/nav_hill_climb.json|--serial 72:x
+nav_gps_outage_turn|testdata/scenarios/nav_gps_outage_turn.json|--serial 55:x
 TABLE
 }
 
