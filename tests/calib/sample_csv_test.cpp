@@ -12,7 +12,6 @@ namespace {
 
 TEST(SampleCsv, RawColumnsUseTheDatasheetScales) {
   std::istringstream in(
-      "# comment\n"
       "t_s,ax_raw,ay_raw,az_raw,gx_raw,gy_raw,gz_raw,mx_raw,my_raw,mz_raw\n"
       "0.00,4096,0,-4096,164,0,-328,100,-200,300\n");
   CsvInputParams p;

@@ -1,9 +1,10 @@
 #pragma once
-// CSV input/output of samples for bbx-calib. Input: a header naming the columns, either raw
-// counts (ax_raw ay_raw az_raw gx_raw gy_raw gz_raw mx_raw my_raw mz_raw, converted by
-// bbx::imu::decode with the full-scale codes given, which also adds the flags they imply) or SI
-// (ax_mps2 .. gz_rads, mx_uT .. mz_uT); SI columns win when both are present. Optional: index, t_s, flags. Lines starting with '#'
-// are comments. Columns may come in any order; unknown columns are ignored.
+// CSV input/output of samples for bbx-calib, through the one imu.csv reader and writer
+// (bbx/parse/imu_csv.hpp, docs/bbx-parse.md "Reading imu.csv"): a header naming imu.csv columns,
+// either raw counts (ax_raw .. mz_raw, decoded here with imu::decode and the full-scale codes
+// given) or SI (ax_mps2 .. gz_rads, mx_uT .. mz_uT); SI columns win when both are present.
+// Optional: index, t_s, flags. Columns in any order; other lower-case columns are ignored.
+// Samples' `line` is their CSV line.
 #include <array>
 #include <cstdint>
 #include <istream>
