@@ -348,9 +348,8 @@ int run_apply(const Options& o) {
   if (!f) throw std::runtime_error("cannot open calibration " + o.calib_file);
   const calib::Calibration c = calib::read_calibration(f);
   const auto out = calib::apply_calibration(c, in.table.samples);
-  const std::string text = "# bbx-calib apply: input " + in.path + " sha256 " + in.sha256 +
-                           ", calibration " + o.calib_file + "; frames: accel/gyro mpu, mag mag\n" +
-                           calib::write_sample_csv(out);
+  // Header on line 1 (docs/bbx-parse.md "Reading imu.csv"): no provenance comment in the CSV.
+  const std::string text = calib::write_sample_csv(out);
   if (o.output.empty() || o.output == "-") {
     std::fputs(text.c_str(), stdout);
     return exit_ok;
