@@ -33,6 +33,7 @@ endif()
 
 # Libraries (data flows one way: parse -> calib / fusion; sim feeds tests and the rig).
 add_subdirectory(libs/parse)
+add_subdirectory(libs/io)
 add_subdirectory(libs/sim)
 add_subdirectory(libs/calib)
 add_subdirectory(libs/fusion)

@@ -1,4 +1,5 @@
 # Thin CLI11 front ends, one folder each.
+add_subdirectory(common)
 add_subdirectory(bbx-parse)
 add_subdirectory(bbx-sim)
 add_subdirectory(bbx-calib)

@@ -1,36 +1,23 @@
 // bbx-parse: verify and decode a black-box serial dump into CSV/JSON (docs/bbx-parse.md).
-// Exit codes: 0 parsed, 1 unreadable input, 2 usage, 3 not a dump, 4 strict failure, 5 cannot
-// write outputs.
+// Thin front end: read through bbx::io, parse with libs/parse, write the output directory all or
+// nothing. Exit codes: docs/exit-codes.md (and --help).
 #include <bbx/parse/dump.hpp>
 #include <bbx/parse/export.hpp>
-#include <bbx/version.hpp>
+
+#include <bbx/io/input.hpp>
+#include <bbx/io/output.hpp>
 
 #include <cstdio>
-#include <iostream>
-#include <iterator>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli.hpp"
+
 namespace {
-
-enum ExitCode : int {
-  exit_ok = 0,
-  exit_unreadable = 1,
-  exit_usage = 2,
-  exit_not_a_dump = 3,
-  exit_strict = 4,
-  exit_write = 5,
-};
-
-std::string read_stdin() {
-  std::ios::sync_with_stdio(false);
-  std::cin >> std::noskipws;
-  std::string bytes((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
-  if (std::cin.bad()) throw bbx::parse::ReadError("-: read error on standard input");
-  return bytes;
-}
 
 void print_summary(const bbx::parse::ParseResult& r) {
   using bbx::parse::SectionId;
@@ -66,58 +53,40 @@ void print_summary(const bbx::parse::ParseResult& r) {
 
 int main(int argc, char** argv) {
   CLI::App app{"bbx-parse: verify and decode a black-box serial dump (docs/dump-format.md)"};
-  app.set_version_flag("--version", fmt::format("bbx-parse {} (git {})", bbx::version_string,
-                                                bbx::git_hash));
+  bbx::app::setup(app, "bbx-parse",
+                  "Outputs: imu.csv gps.csv factory.json poweron.json parse-report.json "
+                  "(docs/bbx-parse.md), written all or nothing.");
   std::string input;
   std::string out_dir;
   bool strict = false;
   app.add_option("DUMP", input, "dump file, or - for standard input")->required();
   app.add_option("-o,--output", out_dir, "output directory (created if missing)")->required();
-  app.add_flag("--strict", strict, "exit 4 if any diagnostic has severity error");
-  app.footer(
-      "Exit codes: 0 parsed, 1 unreadable input, 2 usage error, 3 not a dump, 4 strict failure, "
-      "5 cannot write outputs.\nOutputs: imu.csv gps.csv factory.json poweron.json "
-      "parse-report.json (docs/bbx-parse.md).");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return exit_usage;
-  }
-
-  bbx::parse::ParseResult result;
-  try {
-    if (input == "-") {
-      bbx::parse::ParseOptions options;
-      options.source_name = "-";
-      result = bbx::parse::parse_dump(read_stdin(), options);
-    } else {
-      result = bbx::parse::parse_dump_file(input);
-    }
-  } catch (const bbx::parse::ReadError& e) {
-    fmt::print(stderr, "bbx-parse: {}\n", e.what());
-    return exit_unreadable;
-  }
-
-  try {
-    bbx::parse::write_outputs(out_dir, result, bbx::parse::ReportOptions{strict});
-  } catch (const bbx::parse::WriteError& e) {
+  app.add_flag("--strict", strict, "exit 7 if any diagnostic has severity error");
+  return bbx::app::run(app, argc, argv, [&] {
+    using bbx::io::ExitCode;
+    bbx::io::Outputs outs;
+    const bbx::io::Input in = bbx::io::read_input(input);
+    outs.protect(in);
+    const std::vector<std::string> names{"imu.csv", "gps.csv", "factory.json", "poweron.json",
+                                         "parse-report.json"};
+    outs.claim_in_dir(out_dir, names);
+    bbx::parse::ParseOptions options;
+    options.source_name = input;
+    const bbx::parse::ParseResult result = bbx::parse::parse_dump(in.bytes, options);
     print_summary(result);
-    fmt::print(stderr, "bbx-parse: {}\n", e.what());
-    return exit_write;
-  }
-  print_summary(result);
-  if (!result.is_dump) {
-    fmt::print(stderr, "bbx-parse: {}: not a dump\n", result.source_name);
-    return exit_not_a_dump;
-  }
-  if (strict && result.error_count() > 0) {
-    fmt::print(stderr, "bbx-parse: --strict: {} error(s)\n", result.error_count());
-    return exit_strict;
-  }
-  return exit_ok;
+    outs.create_dir(out_dir);
+    std::vector<std::unique_ptr<bbx::io::OutputFile>> files;
+    for (const auto& name : names) files.push_back(outs.open(out_dir + "/" + name));
+    bbx::parse::write_imu_csv(files[0]->stream(), result);
+    bbx::parse::write_gps_csv(files[1]->stream(), result);
+    files[2]->stream() << bbx::parse::factory_json(result);
+    files[3]->stream() << bbx::parse::poweron_json(result);
+    files[4]->stream() << bbx::parse::report_json(result, bbx::parse::ReportOptions{strict});
+    bbx::io::commit_all(files);
+    if (!result.is_dump) throw bbx::io::Failure(ExitCode::invalid, input + ": not a dump");
+    if (strict && result.error_count() > 0)
+      throw bbx::io::Failure(ExitCode::check_failed,
+                             fmt::format("--strict: {} error(s)", result.error_count()));
+    return ExitCode::ok;
+  });
 }

@@ -19,11 +19,18 @@ add_library(bbx_calib
   src/imu_model.cpp
   src/sample_csv.cpp
   src/dump_inputs.cpp
+  src/calibration_validity.cpp
+  src/check.cpp
+  src/factory_commands.cpp
+  src/file_commands.cpp
+  src/fit_commands.cpp
+  src/report_text.cpp
+  src/sample_input.cpp
 )
 add_library(bbx::calib ALIAS bbx_calib)
 target_include_directories(bbx_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bbx_calib
-  PUBLIC bbx::parse Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE Ceres::ceres fmt::fmt)
+  PUBLIC bbx::parse bbx::io Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE Ceres::ceres fmt::fmt bbx::version)
 target_compile_features(bbx_calib PUBLIC cxx_std_20)
 bbx_target_warnings(bbx_calib)

@@ -4,6 +4,8 @@ add_library(bbx_fusion
   src/euler.cpp
   src/fixed_format.cpp
   src/fuse.cpp
+  src/fuse_input.cpp
+  src/imu_csv_reader.cpp
   src/madgwick.cpp
   src/orientation_csv.cpp
   src/remap.cpp
@@ -11,6 +13,7 @@ add_library(bbx_fusion
 )
 add_library(bbx::fusion ALIAS bbx_fusion)
 target_include_directories(bbx_fusion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bbx_fusion PUBLIC bbx::parse Eigen3::Eigen fmt::fmt)
+target_link_libraries(bbx_fusion PUBLIC bbx::parse bbx::calib bbx::io Eigen3::Eigen fmt::fmt
+                                         nlohmann_json::nlohmann_json PRIVATE bbx::version)
 target_compile_features(bbx_fusion PUBLIC cxx_std_20)
 bbx_target_warnings(bbx_fusion)

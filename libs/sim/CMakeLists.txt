@@ -11,6 +11,7 @@ add_library(bbx_sim
   src/scenario.cpp
   src/scenario_builders.cpp
   src/scenario_json.cpp
+  src/run_size.cpp
   src/simulate.cpp
   src/simulation.cpp
   src/trajectory.cpp

@@ -97,7 +97,7 @@ TEST_F(Cli, PlanarMagDataAreRefusedWithTheGateNamed) {
   }
   const std::string csv = write_mag_csv("car.csv", h);
   const CmdResult r = run("mag " + csv + " --method sym -o " + path("c.json"));
-  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.code, 5);  // refused by a quality gate (docs/exit-codes.md)
   EXPECT_NE(r.out.find("mag.planarity"), std::string::npos);
   EXPECT_NE(r.out.find("--method 2d"), std::string::npos);
   EXPECT_FALSE(fs::exists(path("c.json")));
@@ -111,7 +111,7 @@ TEST_F(Cli, PlanarMagDataAreRefusedWithTheGateNamed) {
 
 TEST_F(Cli, SelftestOnTheThesisExampleFailsPerDatasheet) {
   const CmdResult r = run("selftest " + testdata("dump-full.txt") + " --json");
-  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_EQ(r.code, 7) << r.err;  // check failed: a self-test failed
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("mag").at("passed"), false);
   EXPECT_EQ(j.at("mag").at("thesis_code_passed"), true);
@@ -120,7 +120,7 @@ TEST_F(Cli, SelftestOnTheThesisExampleFailsPerDatasheet) {
 
 TEST_F(Cli, FactoryWritesSixPointMinMaxAndSelfTests) {
   const CmdResult r = run("factory " + testdata("dump-full.txt") + " --date 2026-12-14T00:00:00Z -o " + path("f.json"));
-  EXPECT_EQ(r.code, 4) << r.out << r.err;  // written, but a self-test failed
+  EXPECT_EQ(r.code, 7) << r.out << r.err;  // written, but a self-test failed
   const auto j = nlohmann::json::parse(slurp(path("f.json")));
   // six_x_up 16563, six_x_down -16205 at +-2 g: offset (16563 - 16205)/2 = 179 counts.
   EXPECT_NEAR(j.at("accel").at("offset_mps2").at(0).get<double>(), 179.0 / 16384.0 * 9.80665, 1e-12);
@@ -152,15 +152,36 @@ TEST_F(Cli, ImportExportRoundTrip) {
                 " -o " + path("i.json")).code, 0);
   fs::create_directories(dir_ / "x");
   ASSERT_EQ(run("export -c " + path("i.json") + " --dir " + (dir_ / "x").string()).code, 0);
-  EXPECT_EQ(slurp(dir_ / "x" / "calib_acel.txt"), slurp(path("calib_acel.txt")));
-  EXPECT_EQ(slurp(dir_ / "x" / "calib_giro.txt"), slurp(path("calib_giro.txt")));
-  EXPECT_EQ(run("mag /nonexistent.csv").code, 2);
+  // export -> import is exact to 1e-9 relative: every number of the exported files equals the
+  // original's, and a second import reproduces every parameter.
+  for (const char* name : {"calib_acel.txt", "calib_giro.txt"}) {
+    std::istringstream a(slurp(path(name))), b(slurp(dir_ / "x" / name));
+    double x = 0.0, y = 0.0;
+    int n = 0;
+    while (a >> x) {
+      ASSERT_TRUE(b >> y) << name;
+      EXPECT_NEAR(y, x, 1e-9 * std::abs(x)) << name << " number " << n++;
+    }
+  }
+  ASSERT_EQ(run("import --acel " + (dir_ / "x" / "calib_acel.txt").string() + " --giro " +
+                (dir_ / "x" / "calib_giro.txt").string() + " -o " + path("j.json")).code, 0);
+  const auto i = nlohmann::json::parse(slurp(path("i.json")));
+  const auto j = nlohmann::json::parse(slurp(path("j.json")));
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double bi = i.at("gyro").at("bias_rads").at(k).get<double>();
+    EXPECT_NEAR(j.at("gyro").at("bias_rads").at(k).get<double>(), bi, 1e-9 * std::abs(bi));
+    const double oi = i.at("accel").at("offset_mps2").at(k).get<double>();
+    EXPECT_NEAR(j.at("accel").at("offset_mps2").at(k).get<double>(), oi, 1e-9 * std::abs(oi));
+    const double mi = i.at("accel").at("matrix").at(k).at(k).get<double>();
+    EXPECT_NEAR(j.at("accel").at("matrix").at(k).at(k).get<double>(), mi, 1e-9 * std::abs(mi));
+  }
+  EXPECT_EQ(run("mag /nonexistent.csv").code, 3);  // unreadable input
 }
 
 TEST_F(Cli, DefaultMethodsAndGyroOnADump) {
   // Default --method of each subcommand (gyro: mean); dump-small.txt has only 4 samples.
   const CmdResult r = run("gyro " + testdata("dump-small.txt"));
-  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_EQ(r.code, 5) << r.out << r.err;
   EXPECT_NE(r.out.find("gyro.samples"), std::string::npos);
   EXPECT_NE(r.out.find("method mean"), std::string::npos);
 }

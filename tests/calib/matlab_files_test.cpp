@@ -1,6 +1,8 @@
 // Import/export of the thesis's MATLAB calibration files (Appendix A formats).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <bbx/calib/imu_model.hpp>
@@ -11,6 +13,20 @@ namespace bbx::calib {
 namespace {
 
 constexpr double g0 = parse::standard_gravity_mps2;
+
+// Export writes round-trip-exact digits (not MATLAB's 6 decimals): compare the numbers, each to
+// 1e-9 relative (issue 9: export -> import exact to 1e-9).
+void expect_same_numbers(const std::string& got, const std::string& want) {
+  std::istringstream g(got), w(want);
+  double x = 0.0, y = 0.0;
+  int n = 0;
+  while (w >> y) {
+    ASSERT_TRUE(g >> x) << "missing number " << n;
+    EXPECT_NEAR(x, y, 1e-9 * std::abs(y)) << "number " << n;
+    ++n;
+  }
+  EXPECT_FALSE(g >> x) << "extra numbers";
+}
 
 TEST(MatlabFiles, CalibAcelThesisValues) {
   // Eq. 4.2 written by the six-point script: offsets in counts, scale 1/16384 per count (+-2 g).
@@ -24,14 +40,14 @@ TEST(MatlabFiles, CalibAcelThesisValues) {
   const Eigen::Vector3d a_si = Eigen::Vector3d(0, 0, a_counts) / 16384.0 * g0;
   const double thesis = (a_counts - 2148.34) * 0.000061 * g0;
   EXPECT_NEAR((c.matrix * (a_si - c.offset_mps2)).z(), thesis, 1e-9);
-  EXPECT_EQ(export_calib_acel(c), "179.260000\n321.780000\n2148.340000\n0.000061\n0.000061\n0.000061\n");
+  expect_same_numbers(export_calib_acel(c), "179.260000\n321.780000\n2148.340000\n0.000061\n0.000061\n0.000061\n");
 }
 
 TEST(MatlabFiles, CalibGiroUsesTheDatasheetSensitivity) {
   std::istringstream in("66.583000\n66.710000\n44.185000\n");
   const GyroCalibration c = import_calib_giro(in);
   EXPECT_NEAR(c.bias_rads.x(), 66.583 / 131.0 * parse::rad_per_deg, 1e-15);
-  EXPECT_EQ(export_calib_giro(c), "66.583000\n66.710000\n44.185000\n");
+  expect_same_numbers(export_calib_giro(c), "66.583000\n66.710000\n44.185000\n");
   MatlabScales s;
   s.gyro_fs_code = 3;  // the same counts read at +-2000 dps mean 8x the rate (131/16.4)
   std::istringstream in2("66.583000\n66.710000\n44.185000\n");
@@ -52,7 +68,7 @@ TEST(MatlabFiles, CalibMagIsColumnMajorAndAppliedToRowVectors) {
   const ImuModel m(cal);
   EXPECT_LT((m.mag_uT(H.transpose() * 0.15) - matlab.transpose()).norm(), 1e-12);
   EXPECT_EQ(c.field_uT.value(), 30.0);
-  EXPECT_EQ(export_calib_mag(c),
+  expect_same_numbers(export_calib_mag(c),
             "10.000000\n20.000000\n-30.000000\n1.000000\n2.000000\n3.000000\n4.000000\n"
             "5.000000\n6.000000\n7.000000\n8.000000\n9.000000\n");
 }

@@ -29,6 +29,6 @@ if(same EQUAL 0)
 endif()
 execute_process(COMMAND ${SIM} ${SCENARIO}.missing --truth ${OUT}/x.csv --samples ${OUT}/y.csv
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-if(NOT rc EQUAL 2)
-  message(FATAL_ERROR "missing scenario should exit 2, got ${rc}")
+if(NOT rc EQUAL 3)
+  message(FATAL_ERROR "missing scenario should exit 3 (unreadable input), got ${rc}")
 endif()

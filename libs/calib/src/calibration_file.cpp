@@ -1,4 +1,5 @@
 #include <bbx/calib/calibration_file.hpp>
+#include <bbx/calib/calibration_validity.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -250,6 +251,8 @@ Calibration read_calibration_text(const std::string& text) {
   const auto& f = at(m, "field_uT", "/mag");
   if (!f.is_null()) c.mag.field_uT = get_num(f, "/mag/field_uT");
   c.mag.report = get_report(m, "/mag");
+  const auto problems = validity_problems(c);
+  if (!problems.empty()) throw CalibrationFileError(problems.front().field, problems.front().message);
   return c;
 }
 

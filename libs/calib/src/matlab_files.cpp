@@ -121,25 +121,25 @@ std::string export_calib_acel(const AccelCalibration& c, const MatlabScales& s) 
   const double lsb = accel_lsb(s);
   const Eigen::Vector3d off_raw = c.offset_mps2 * lsb / parse::standard_gravity_mps2;
   std::string out;
-  for (int i = 0; i < 3; ++i) out += fmt::format("{:f}\n", off_raw[i]);
-  for (int i = 0; i < 3; ++i) out += fmt::format("{:f}\n", c.matrix(i, i) / lsb);
+  for (int i = 0; i < 3; ++i) out += fmt::format("{}\n", off_raw[i]);
+  for (int i = 0; i < 3; ++i) out += fmt::format("{}\n", c.matrix(i, i) / lsb);
   return out;
 }
 
 std::string export_calib_giro(const GyroCalibration& c, const MatlabScales& s) {
   const double lsb = gyro_lsb(s);
   std::string out;
-  for (int i = 0; i < 3; ++i) out += fmt::format("{:f}\n", c.bias_rads[i] / parse::rad_per_deg * lsb);
+  for (int i = 0; i < 3; ++i) out += fmt::format("{}\n", c.bias_rads[i] / parse::rad_per_deg * lsb);
   return out;
 }
 
 std::string export_calib_mag(const MagCalibration& c, const MatlabScales& s) {
   const double k = mag_lsb_uT(s);
   std::string out;
-  for (int i = 0; i < 3; ++i) out += fmt::format("{:f}\n", c.hard_iron_uT[i] / k);
+  for (int i = 0; i < 3; ++i) out += fmt::format("{}\n", c.hard_iron_uT[i] / k);
   const Eigen::Matrix3d h_sc = c.soft_iron.transpose();
   for (int col = 0; col < 3; ++col) {
-    for (int row = 0; row < 3; ++row) out += fmt::format("{:f}\n", h_sc(row, col));
+    for (int row = 0; row < 3; ++row) out += fmt::format("{}\n", h_sc(row, col));
   }
   return out;
 }

@@ -6,7 +6,24 @@
 
 #include <fmt/format.h>
 
+#include <bbx/parse/scales.hpp>
+
 namespace bbx::fusion {
+
+namespace {
+
+// Twice the largest full scale of each sensor (MPU-9250 +-16 g / +-2000 dps; AK8963 32760
+// counts x 0.15 uT x the largest ASA factor 1.5): no calibration can make a reading beyond
+// this physically possible, so it is a corrupted or fabricated input, not a hard manoeuvre.
+const double max_accel_mps2 = 2.0 * *parse::accel_full_scale_g(3) * parse::standard_gravity_mps2;
+const double max_gyro_rads = 2.0 * *parse::gyro_full_scale_dps(3) * parse::rad_per_deg;
+const double max_mag_uT = 2.0 * *parse::mag_max_abs_counts(16) * *parse::mag_uT_per_lsb(16) * 1.5;
+
+std::string sample_name(std::size_t k, const parse::ImuSample& s) {
+  return fmt::format("sample {} (index {}, line {})", k, s.index, s.line);
+}
+
+}  // namespace
 
 std::vector<std::string> FuseParams::validate() const {
   std::vector<std::string> reasons = madgwick.validate();
@@ -48,8 +65,14 @@ FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& p
     const auto& s = samples[k];
     if (!s.accel_mps2.allFinite() || !s.gyro_rads.allFinite() || (marg && !s.mag_uT.allFinite()) ||
         !std::isfinite(s.t_s))
+      throw std::invalid_argument("non-finite value in " + sample_name(k, s));
+    if (s.accel_mps2.cwiseAbs().maxCoeff() > max_accel_mps2 ||
+        s.gyro_rads.cwiseAbs().maxCoeff() > max_gyro_rads ||
+        (marg && s.mag_uT.cwiseAbs().maxCoeff() > max_mag_uT))
       throw std::invalid_argument(fmt::format(
-          "non-finite value in sample {} (index {}, line {})", k, s.index, s.line));
+          "physically impossible value in {} (limits: |accel| {:.6g} m/s^2, |gyro| {:.6g} rad/s, "
+          "|mag| {:.6g} uT, twice the sensors' largest full scale)",
+          sample_name(k, s), max_accel_mps2, max_gyro_rads, max_mag_uT));
   }
   // Alignment: the only place axes are remapped (docs/conventions.md).
   const Eigen::Matrix3d& f_from_mpu = params.alignment.f_from_mpu;
@@ -92,6 +115,11 @@ FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& p
                                        : filter.update_imu(gyro, accel);
     if (outcome == UpdateOutcome::skipped_zero_accel) ++result.skipped_zero_accel;
     if (outcome == UpdateOutcome::skipped_zero_mag) ++result.skipped_zero_mag;
+    // Every filter passes here: a non-finite state is an error naming the sample, never a `nan`
+    // in the output.
+    if (!filter.state().nwu_from_f.coeffs().allFinite())
+      throw NonFiniteState("the orientation became non-finite at " + sample_name(k, s));
+    if (outcome == UpdateOutcome::updated) ++result.updates;
     out.index = s.index;
     out.t_s = s.t_s;
     out.nwu_from_f = filter.state().nwu_from_f;
@@ -99,6 +127,10 @@ FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& p
     out.outcome = outcome;
     sink(out);
   }
+  if (result.updates == 0)
+    throw NoUpdate(fmt::format("none of the {} samples updated the filter (zero accel {}, zero mag "
+                               "{}): no orientation was estimated", n, result.skipped_zero_accel,
+                               result.skipped_zero_mag));
   result.final_state = filter.state();
   return result;
 }

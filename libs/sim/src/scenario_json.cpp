@@ -1,6 +1,8 @@
 #include <bbx/sim/scenario_json.hpp>
 
 #include <fstream>
+#include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -33,6 +35,7 @@ class Reader {
     if (const json* v = find(key)) {
       if (!v->is_number()) fail(at(key), "must be a number");
       out = v->get<double>();
+      if (!std::isfinite(out)) fail(at(key), "number out of range");
     }
   }
   void optional_number(const char* key, std::optional<double>& out) {
@@ -43,11 +46,17 @@ class Reader {
       }
       if (!v->is_number()) fail(at(key), "must be a number or null");
       out = v->get<double>();
+      if (!std::isfinite(*out)) fail(at(key), "number out of range");
     }
   }
   void integer(const char* key, int& out) {
     if (const json* v = find(key)) {
       if (!v->is_number_integer()) fail(at(key), "must be an integer");
+      const bool fits = v->is_number_unsigned()
+                            ? v->get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                            : v->get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                  v->get<std::int64_t>() <= std::numeric_limits<int>::max();
+      if (!fits) fail(at(key), "integer out of range");
       out = v->get<int>();
     }
   }

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <optional>
 #include <span>
 #include <string>
@@ -58,6 +59,16 @@ struct FusionResult {
   MadgwickState final_state;
   std::size_t skipped_zero_accel = 0;
   std::size_t skipped_zero_mag = 0;
+  std::size_t updates = 0;  ///< samples that updated the state (0 is an error: NoUpdate)
+};
+
+/// The filter state became non-finite (the message names the sample); nothing is trustworthy.
+struct NonFiniteState : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+/// No sample updated the filter (all skipped): the output would be the initial state only.
+struct NoUpdate : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 /// Throws std::invalid_argument for invalid params or input (non-finite values, with the sample

@@ -1,4 +1,5 @@
 #pragma once
+// Temporary home of bbx-fuse's imu.csv reader until the one reader of libs/parse lands.
 // Reads an imu.csv as written by bbx-parse (docs/dump-format.md) or any CSV with the same SI
 // column names: t_s, ax_mps2..az_mps2, gx_rads..gz_rads and, for MARG, mx_uT..mz_uT; `index`
 // is optional (row number otherwise); other columns are ignored. Per-sensor frames as in
@@ -10,7 +11,7 @@
 
 #include <bbx/parse/imu_sample.hpp>
 
-namespace bbx::fuse_app {
+namespace bbx::fusion::detail {
 
 struct CsvInputError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -18,4 +19,4 @@ struct CsvInputError : std::runtime_error {
 
 [[nodiscard]] std::vector<parse::ImuSample> read_imu_csv(std::string_view text, bool need_mag);
 
-}  // namespace bbx::fuse_app
+}  // namespace bbx::fusion::detail

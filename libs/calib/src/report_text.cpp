@@ -1,10 +1,10 @@
-#include "report.hpp"
+#include <bbx/calib/report_text.hpp>
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-namespace bbx::calib_app {
+namespace bbx::calib {
 
 namespace {
 std::string v3(const Eigen::Vector3d& v, const char* fmtstr = "{:+.6g}") {
@@ -18,12 +18,12 @@ std::string m3(const Eigen::Matrix3d& m) {
   }
   return s;
 }
-std::string limits(const calib::AxisVerdict& v) {
+std::string limits(const AxisVerdict& v) {
   const std::string lo = std::isfinite(v.lower) ? fmt::format("{:g} {}", v.lower, v.lower_inclusive ? "<=" : "<") : "";
   const std::string hi = std::isfinite(v.upper) ? fmt::format("{} {:g}", v.upper_inclusive ? "<=" : "<", v.upper) : "";
   return fmt::format("{}x{}", lo, hi);
 }
-std::string verdicts(const std::vector<calib::AxisVerdict>& vs) {
+std::string verdicts(const std::vector<AxisVerdict>& vs) {
   std::string s;
   for (const auto& v : vs) {
     s += fmt::format("    {:<3} crit {:<2} {:>10.3f} {:<5}  limits {:<22} {}  {}\n", v.axis,
@@ -34,7 +34,7 @@ std::string verdicts(const std::vector<calib::AxisVerdict>& vs) {
 }
 }  // namespace
 
-std::string format_report(const std::string& title, const calib::FitReport& r) {
+std::string format_report(const std::string& title, const FitReport& r) {
   std::string s = fmt::format("  {}: method {}, model {}\n", title, r.method, r.model);
   for (const auto& [k, v] : r.quality) s += fmt::format("    {:<34} {:.6g}\n", k, v);
   for (const auto& g : r.gates) {
@@ -47,7 +47,7 @@ std::string format_report(const std::string& title, const calib::FitReport& r) {
   return s;
 }
 
-std::string format_calibration(const calib::Calibration& c) {
+std::string format_calibration(const Calibration& c) {
   std::string s;
   if (c.gyro.calibrated) {
     s += format_report("gyro", c.gyro.report);
@@ -67,19 +67,19 @@ std::string format_calibration(const calib::Calibration& c) {
   return s;
 }
 
-std::string format_imu_self_test(const calib::ImuSelfTestResult& r) {
+std::string format_imu_self_test(const ImuSelfTestResult& r) {
   return fmt::format("  IMU self-test (AN-MPU-9250A-03 criteria A/B/C): {}\n{}",
                      r.passed ? "PASS" : "FAIL", verdicts(r.verdicts));
 }
 
-std::string format_mag_self_test(const calib::MagSelfTestResult& r) {
+std::string format_mag_self_test(const MagSelfTestResult& r) {
   std::string s = fmt::format("  AK8963 self-test (datasheet limits, thesis Table 2.2): {}\n{}",
                               r.passed ? "PASS" : "FAIL", verdicts(r.verdicts));
   if (!r.note.empty()) s += fmt::format("    note: {}\n", r.note);
   return s;
 }
 
-std::string format_drift(const calib::DriftResult& r) {
+std::string format_drift(const DriftResult& r) {
   std::string s = fmt::format(
       "  drift (power-on vs factory): {}\n    gyro change dps {}\n    accel change mg {}  |a| change "
       "{:+.1f} mg, pose angle {:.1f} deg\n",
@@ -89,4 +89,4 @@ std::string format_drift(const calib::DriftResult& r) {
   return s;
 }
 
-}  // namespace bbx::calib_app
+}  // namespace bbx::calib

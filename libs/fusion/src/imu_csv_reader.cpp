@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-namespace bbx::fuse_app {
+namespace bbx::fusion::detail {
 namespace {
 
 std::string_view next_line(std::string_view text, std::size_t& pos) {
@@ -117,4 +117,4 @@ std::vector<parse::ImuSample> read_imu_csv(std::string_view text, bool need_mag)
   return samples;
 }
 
-}  // namespace bbx::fuse_app
+}  // namespace bbx::fusion::detail

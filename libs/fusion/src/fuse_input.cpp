@@ -1,0 +1,241 @@
+#include <bbx/fusion/fuse_input.hpp>
+
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include <bbx/calib/command.hpp>
+#include <bbx/calib/imu_model.hpp>
+#include <bbx/fusion/orientation_csv.hpp>
+#include <bbx/parse/dump.hpp>
+#include <bbx/version.hpp>
+
+#include "imu_csv_reader.hpp"
+
+namespace bbx::fusion {
+
+namespace {
+
+using io::ExitCode;
+using io::Failure;
+using ojson = nlohmann::json;  // keys sorted: the same run gives the same bytes
+
+ojson matrix_json(const Eigen::Matrix3d& m) {
+  ojson rows = ojson::array();
+  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2)});
+  return rows;
+}
+ojson vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// bbx provenance: a dump, or an imu.csv whose first line is bbx-parse's provenance comment.
+bool has_bbx_provenance(const io::Input& in, bool is_dump) {
+  return is_dump || std::string_view(in.bytes).starts_with("# bbx-parse ");
+}
+
+struct Samples {
+  std::vector<parse::ImuSample> samples;
+  std::optional<parse::ParseResult> dump;
+  ojson meta;
+};
+
+Samples read_samples(const io::Input& input, bool is_dump, bool marg, std::vector<std::string>& warnings) {
+  Samples s;
+  if (is_dump) {
+    parse::ParseOptions popt;
+    popt.source_name = input.name;
+    s.dump = parse::parse_dump(input.bytes, popt);
+    const auto& d = *s.dump;
+    if (!d.is_dump) throw Failure(ExitCode::invalid, input.name + ": not a bbx dump");
+    if (d.error_count() > 0)
+      warnings.push_back(fmt::format("the dump has {} parse errors (bbx-parse reports them); fused "
+                                     "the {} accepted samples", d.error_count(), d.imu.samples.size()));
+    if (d.imu.missing_samples > 0)
+      warnings.push_back(fmt::format("{} of {} recorded samples are missing from the dump; the filter "
+                                     "steps over them with the nominal period",
+                                     d.imu.missing_samples, d.imu.expected_samples));
+    if (!d.imu.chronological)
+      warnings.emplace_back("the dump's ring buffer could not be unrolled: samples are in address order");
+    s.samples = d.imu.samples;
+    s.meta = {{"format", "dump"}, {"parse_errors", d.error_count()},
+              {"parse_warnings", d.warning_count()}, {"missing_samples", d.imu.missing_samples}};
+  } else {
+    try {
+      s.samples = detail::read_imu_csv(input.bytes, marg);
+    } catch (const std::exception& e) {
+      throw Failure(ExitCode::invalid, input.name + ": " + e.what());
+    }
+    s.meta = {{"format", "imu.csv"}};
+  }
+  if (s.samples.size() < 2)
+    throw Failure(ExitCode::invalid, fmt::format("{}: {} samples, need at least 2", input.name, s.samples.size()));
+  return s;
+}
+
+}  // namespace
+
+std::optional<Alignment> parse_alignment(const std::string& text) {
+  if (text == "seed") return Alignment::seed();
+  if (text == "none") return Alignment::none();
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) return std::nullopt;
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }
+  if (v.size() != 9) return std::nullopt;
+  Eigen::Matrix3d m;
+  m << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+  return Alignment::from_f_from_mpu(m);
+}
+
+FuseInputResult fuse_input(const io::Input& input, const io::Input* calibration_file,
+                           const FuseInputParams& params, std::ostream& out) {
+  FuseInputResult result;
+  auto& warnings = result.warnings;
+  FuseParams fp = params.fuse;
+  const bool marg = fp.mode == FusionMode::marg;
+  const bool is_dump = params.input_format == "dump" ||
+                       (params.input_format == "auto" && input.kind == io::FileKind::dump);
+  if (params.input_format == "auto" && !is_dump && input.kind != io::FileKind::imu_csv)
+    throw Failure(ExitCode::invalid, fmt::format("{}: is {}, expected a dump or an imu.csv", input.name,
+                                                 io::to_string(input.kind)));
+  std::string alignment_name = params.alignment;
+  if (alignment_name.empty()) {
+    if (!has_bbx_provenance(input, is_dump))
+      throw Failure(ExitCode::usage, input.name + ": the CSV carries no bbx provenance, so the seed "
+                                                  "alignment cannot be assumed: give --alignment");
+    alignment_name = "seed";
+  }
+  const auto alignment = parse_alignment(alignment_name);
+  if (!alignment)
+    throw Failure(ExitCode::usage, "--alignment '" + alignment_name + "': expected seed, none or 9 numbers");
+  fp.alignment = *alignment;
+  fp.sample_period_s = params.sample_period_s;
+  if (const auto reasons = fp.validate(); !reasons.empty()) throw Failure(ExitCode::usage, reasons.front());
+  if (params.gyro_bias_from_dump && !is_dump)
+    throw Failure(ExitCode::usage, "--gyro-bias-from-dump needs a dump as input");
+
+  Samples in = read_samples(input, is_dump, marg, warnings);
+  if (!fp.sample_period_s && in.dump && in.dump->imu.sample_period_s)
+    fp.sample_period_s = in.dump->imu.sample_period_s;  // the period the dump declares
+
+  // Calibration: bbx::calib reads (validity rules applied) and applies it.
+  calib::Calibration cal;
+  ojson calib_meta;
+  if (calibration_file) {
+    cal = calib::read_calibration_input(*calibration_file);
+    calib_meta["path"] = calibration_file->name;
+    calib_meta["sha256"] = calibration_file->sha256;
+    calib_meta["file_provenance"] = {{"tool", cal.provenance.tool}, {"tool_version", cal.provenance.tool_version},
+                                     {"created_utc", cal.provenance.created_utc},
+                                     {"input_sha256", cal.provenance.input_sha256},
+                                     {"forced", cal.provenance.forced}};
+    if (cal.provenance.forced)
+      warnings.emplace_back("the calibration file was written with --force despite failed quality gates");
+  } else {
+    warnings.push_back(std::string("NO CALIBRATION FILE (--calib): accelerometer offset/scale and "
+                                   "magnetometer hard/soft iron") +
+                       (params.gyro_bias_from_dump ? "" : " and gyro bias") +
+                       " are uncorrected; orientation, heading above all, may be wrong");
+  }
+  std::string gyro_source = cal.gyro.calibrated ? "calibration file" : "none";
+  if (params.gyro_bias_from_dump) {
+    if (cal.gyro.calibrated) warnings.emplace_back("the dump's power-on gyro bias replaces the calibration file's gyro bias");
+    cal.gyro.calibrated = true;
+    cal.gyro.bias_rads = calib::poweron_gyro_bias_rads(*in.dump);
+    gyro_source = "dump power-on calibration averages";
+  }
+  if (calibration_file) {
+    if (!cal.gyro.calibrated) warnings.emplace_back("the calibration has no gyro bias: gyro uncorrected");
+    if (!cal.accel.calibrated) warnings.emplace_back("the calibration has no accelerometer model: accelerometer uncorrected");
+    if (marg && !cal.mag.calibrated)
+      warnings.emplace_back("the calibration has no magnetometer model: MARG uses an uncorrected magnetometer");
+  }
+  const bool calibrate = calibration_file != nullptr || params.gyro_bias_from_dump;
+  calib_meta["applied"] = calibrate;
+  calib_meta["gyro"] = {{"calibrated", cal.gyro.calibrated}, {"source", gyro_source},
+                        {"bias_rads", vector_json(cal.gyro.bias_rads)}};
+  calib_meta["accel"] = {{"calibrated", cal.accel.calibrated}, {"offset_mps2", vector_json(cal.accel.offset_mps2)},
+                         {"matrix", matrix_json(cal.accel.matrix)}};
+  calib_meta["mag"] = {{"calibrated", cal.mag.calibrated}, {"hard_iron_uT", vector_json(cal.mag.hard_iron_uT)},
+                       {"soft_iron", matrix_json(cal.mag.soft_iron)}};
+  if (calibrate) {
+    const calib::ImuModel model(cal);
+    for (auto& s : in.samples) s = model.apply(s);  // in place: a long log is not held twice
+  }
+
+  OrientationCsvWriter writer(out);
+  const FusionResult fused = [&] {
+    try {
+      return fuse(in.samples, fp, [&writer](const OrientationSample& s) { writer.write(s); });
+    } catch (const std::exception& e) {
+      throw Failure(ExitCode::invalid, input.name + ": " + e.what());
+    }
+  }();
+  writer.finish();
+  std::vector<double> t_s(in.samples.size());
+  for (std::size_t k = 0; k < t_s.size(); ++k) t_s[k] = in.samples[k].t_s;
+  const SamplePeriodEstimate steps = fused.period_estimate.value_or(estimate_sample_period(t_s));
+  if (steps.irregular_steps > 0)
+    warnings.push_back(fmt::format("{} of {} time steps differ from the sample period {} s by more than 1 % "
+                                   "(min {} s, max {} s); they were integrated with the nominal period",
+                                   steps.irregular_steps, steps.steps, fused.sample_period_s,
+                                   steps.min_step_s, steps.max_step_s));
+  if (fused.skipped_zero_accel + fused.skipped_zero_mag > 0)
+    warnings.push_back(fmt::format("{} samples with zero accel and {} with zero mag were skipped (state held)",
+                                   fused.skipped_zero_accel, fused.skipped_zero_mag));
+
+  // Sidecar: provenance and every parameter that shaped the output.
+  ojson& meta = result.sidecar;
+  meta["tool"] = "bbx-fuse";
+  meta["bbx_version"] = bbx::version_string;
+  meta["git_hash"] = bbx::git_hash;
+  in.meta["path"] = input.name;
+  in.meta["sha256"] = input.sha256;
+  in.meta["samples"] = in.samples.size();
+  meta["input"] = in.meta;
+  ojson p;
+  p["mode"] = marg ? "marg" : "imu";
+  p["beta"] = fp.madgwick.beta;
+  p["init"] = fp.init == InitMode::ecompass ? "ecompass" : "identity";
+  p["alignment"] = {{"name", alignment_name == "seed" || alignment_name == "none" ? alignment_name : "matrix"},
+                    {"f_from_mpu", matrix_json(fp.alignment.f_from_mpu)},
+                    {"f_from_mag", matrix_json(fp.alignment.f_from_mag)}};
+  p["sample_period_s"] = fused.sample_period_s;
+  p["sample_period_source"] = params.sample_period_s ? "option"
+                              : (in.dump && in.dump->imu.sample_period_s) ? "dump declaration"
+                                                                          : "time base (median step of t_s)";
+  if (fp.init == InitMode::ecompass)
+    p["ecompass"] = {{"window_s", fp.ecompass.window_s}, {"max_gyro_rads", fp.ecompass.max_gyro_rads},
+                     {"max_accel_norm_rel_std", fp.ecompass.max_accel_norm_rel_std},
+                     {"min_accel_mag_angle_deg", fp.ecompass.min_accel_mag_angle_deg}};
+  meta["parameters"] = p;
+  meta["calibration"] = calib_meta;
+  meta["time_base"] = {{"steps", steps.steps}, {"min_step_s", steps.min_step_s}, {"max_step_s", steps.max_step_s},
+                       {"irregular_steps", steps.irregular_steps},
+                       {"non_increasing_steps", steps.non_increasing_steps}};
+  const auto& q0 = fused.initial_state.nwu_from_f;
+  meta["initial_quaternion_wxyz"] = {q0.w(), q0.x(), q0.y(), q0.z()};
+  if (fused.ecompass)
+    meta["ecompass_init"] = {{"samples_used", fused.ecompass->samples_used},
+                             {"max_gyro_rads", fused.ecompass->max_gyro_rads},
+                             {"accel_norm_rel_std", fused.ecompass->accel_norm_rel_std},
+                             {"accel_mag_angle_deg", fused.ecompass->accel_mag_angle_deg}};
+  meta["skipped_updates"] = {{"zero_accel", fused.skipped_zero_accel}, {"zero_mag", fused.skipped_zero_mag}};
+  meta["output"] = {{"columns", orientation_csv_header},
+                    {"quaternion", "nwu_from_f (Hamilton, w x y z): rotates frame-F coordinates into nwu (x "
+                                   "magnetic north, y west, z up); docs/conventions.md"},
+                    {"euler", "quatern2euler(quaternConj(q)) in degrees: nwu_from_f = Rz(yaw) Ry(pitch) Rx(roll)"}};
+  meta["warnings"] = warnings;
+  result.samples = in.samples.size();
+  return result;
+}
+
+}  // namespace bbx::fusion
