@@ -460,6 +460,9 @@ Scenario parse_scenario_json(std::string_view text, const std::string& source) {
     j = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
     throw ScenarioError(source, fmt::format("byte {}", e.byte), "invalid JSON");
+  } catch (const json::exception& e) {
+    // e.g. out_of_range 406: a number that overflows a double ("1e400").
+    throw ScenarioError(source, "", std::string("invalid JSON: ") + e.what());
   }
   return parse_root(j, source);
 }

@@ -1,0 +1,23 @@
+# Tests of libs/io and of every tool's contract with it (labels: io, robustness).
+add_executable(bbx_io_tests io_test.cpp)
+target_link_libraries(bbx_io_tests PRIVATE bbx::io GTest::gtest_main)
+bbx_target_warnings(bbx_io_tests)
+gtest_discover_tests(bbx_io_tests PROPERTIES LABELS io)
+
+# Every tool under apps/ (new tools are picked up without editing this file).
+file(GLOB bbx_tool_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/apps/bbx-*)
+set(bbx_tools "")
+foreach(dir ${bbx_tool_dirs})
+  get_filename_component(tool ${dir} NAME)
+  if(TARGET ${tool})
+    list(APPEND bbx_tools $<TARGET_FILE:${tool}>)
+  endif()
+endforeach()
+add_test(NAME io.exit_codes_doc
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_doc_test.sh
+                 ${PROJECT_SOURCE_DIR}/docs/exit-codes.md ${bbx_tools})
+set_tests_properties(io.exit_codes_doc PROPERTIES LABELS io)
+add_test(NAME robustness.suite
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:bbx-parse>/..)
+set_tests_properties(robustness.suite PROPERTIES LABELS robustness TIMEOUT 180)

@@ -1,0 +1,167 @@
+#!/usr/bin/env bash
+# Robustness suite of every tool (issue 9, acceptance 1; ctest label `robustness`). Table-driven:
+# each row names the class, the tool, the expected exit code (docs/exit-codes.md) and the
+# command; after each row every input file must be byte-identical (sha256) to before, and the
+# row's own postcondition (no temporary file left, a victim untouched...) must hold.
+#   robustness.sh SOURCE_DIR APPS_BUILD_DIR
+set -uo pipefail
+src=$1
+apps=$2
+parse=$apps/bbx-parse/bbx-parse calib=$apps/bbx-calib/bbx-calib
+fuse=$apps/bbx-fuse/bbx-fuse sim=$apps/bbx-sim/bbx-sim
+export parse calib fuse sim
+W=$(mktemp -d)
+full=$W/full
+cleanup() { mountpoint -q "$full" 2>/dev/null && umount "$full"; rm -rf "$W"; }
+trap cleanup EXIT
+export W full
+in=$W/in out=$W/out
+mkdir -p "$in" "$out"
+export in out
+failures=0 cases=0
+
+# ---- inputs (evidence: never modified) ----
+cp "$src/testdata/rig/city_drive_frontal_crash/dump.txt" "$in/crash.txt"
+cp "$src/testdata/rig/factory_calibration/dump.txt" "$in/factory.txt"
+cp "$src/testdata/dump-small.txt" "$in/small.txt"
+cp "$src/testdata/corrupt/not-a-dump.txt" "$in/notadump.txt"
+cp "$src/testdata/scenarios/static_gyro_1000.json" "$in/scenario.json"
+cp "$in/crash.txt" "$in/imu.csv"  # a dump named like an output of bbx-parse
+"$parse" "$in/crash.txt" -o "$W/parsed" 2>/dev/null && cp "$W/parsed/imu.csv" "$in/crash_imu.csv"
+"$calib" factory "$in/factory.txt" -o "$in/calib.json" --date 2026-01-01T00:00:00Z >/dev/null
+"$calib" export -c "$in/calib.json" --dir "$in" >/dev/null
+# A CSV without bbx provenance (no "# bbx-parse" line).
+tail -n +2 "$in/crash_imu.csv" > "$in/foreign.csv"
+# Absurd finite values: one gyro reading of 1e200 rad/s (line 3 of the CSV).
+awk -F, 'BEGIN{OFS=","} NR==4{$6="1e200"} {print}' "$in/crash_imu.csv" > "$in/absurd.csv"
+jq '.gyro.bias_rads[0] = 1e200' "$in/calib.json" > "$in/cal_bias.json"
+jq '.accel.matrix = [[1,0,0],[0,1,0],[0,0,0]]' "$in/calib.json" > "$in/cal_singular.json"
+jq '.accel.matrix = [[-1,0,0],[0,1,0],[0,0,1]]' "$in/calib.json" > "$in/cal_reflect.json"
+jq '.mag.soft_iron = [[-1,0,0],[0,-1,0],[0,0,1]]' "$in/calib.json" > "$in/cal_negdef.json"
+jq '.segments[0].duration_s = 1e9' "$in/scenario.json" > "$in/scen_long.json"
+sed 's/"seed": *[0-9]*/"seed": 1/' "$in/scenario.json" | jq '.sensor.smplrt_div = 99999999999' > "$in/scen_int.json"
+printf '{"segments": [{"type": "pose", "duration_s": 1e400}]}\n' > "$in/scen_overflow.json"
+ln -s "$in/crash.txt" "$in/link_to_crash.txt"
+echo "victim: not an output of any run" > "$out/victim"
+ln -s "$out/victim" "$out/link.csv"
+
+hashes() { (cd "$in" && find . -type f -print0 | sort -z | xargs -0 sha256sum); }
+before=$(hashes)
+
+# row CLASS NAME EXPECTED COMMAND [POSTCONDITION]
+row() {
+  local class=$1 name=$2 want=$3 cmd=$4 post=${5:-true}
+  cases=$((cases + 1))
+  local got
+  timeout 60 bash -c "$cmd" >"$W/stdout" 2>"$W/stderr"
+  got=$?
+  local why=""
+  [ "$got" = "$want" ] || why="exit $got, expected $want"
+  [ "$(hashes)" = "$before" ] || why="$why; an INPUT CHANGED"
+  bash -c "$post" 2>/dev/null || why="$why; postcondition failed: $post"
+  if [ -n "$(find "$out" "$in" -name '.*bbx-tmp-*' 2>/dev/null)" ]; then
+    why="$why; temporary file left"
+    find "$out" "$in" -name '.*bbx-tmp-*' -delete
+  fi
+  if [ -z "$why" ]; then
+    printf 'ok   %-12s %-48s exit %s, inputs identical\n' "$class" "$name" "$got"
+  else
+    printf 'FAIL %-12s %-48s %s\n     %s\n' "$class" "$name" "$why" "$(head -c 400 "$W/stderr")"
+    failures=$((failures + 1))
+  fi
+}
+
+# ---- input/output collision (6, nothing written) ----
+row collision "bbx-parse: input inside -o under an output name" 6 '$parse $in/imu.csv -o $in'
+row collision "bbx-calib factory: -o is the input" 6 '$calib factory $in/factory.txt -o $in/factory.txt'
+row collision "bbx-calib apply: -o is the calibration" 6 '$calib apply $in/crash_imu.csv -c $in/calib.json -o $in/calib.json'
+row collision "bbx-calib gyro: --base is -o" 6 '$calib gyro $in/crash.txt --base $in/calib.json -o $in/calib.json'
+row collision "bbx-calib import: -o is an input" 6 '$calib import --giro $in/calib_giro.txt -o $in/calib_giro.txt'
+row collision "bbx-fuse: -o is the input" 6 '$fuse $in/crash.txt -o $in/crash.txt'
+row collision "bbx-fuse: -o is a symlink to the input" 6 '$fuse $in/crash.txt -o $in/link_to_crash.txt'
+row collision "bbx-fuse: sidecar is the calibration" 6 '$fuse $in/crash.txt --calib $in/calib.json -o $out/x.csv --meta $in/calib.json'
+row collision "bbx-fuse: CSV and sidecar are one file" 6 '$fuse $in/crash.txt -o $out/x.csv --meta $out/x.csv' '! test -e $out/x.csv'
+row collision "bbx-fuse: stdout appended to the input" 6 '$fuse $in/crash_imu.csv -o - >> $in/crash_imu.csv'
+row collision "bbx-sim: --truth is the scenario" 6 '$sim $in/scenario.json --truth $in/scenario.json --samples $out/s.csv' '! test -e $out/s.csv'
+row collision "bbx-sim: two outputs on one file" 6 '$sim $in/scenario.json --truth $out/t.csv --samples $out/../out/t.csv' '! test -e $out/t.csv'
+
+# ---- symlinked / special output on failure (victims untouched) ----
+row symlink "bbx-fuse fails: -o symlink, target untouched" 4 '$fuse $in/notadump.txt -o $out/link.csv' 'test -L $out/link.csv && grep -q victim $out/victim'
+row symlink "bbx-calib refused: -o symlink, target untouched" 5 '$calib gyro $in/crash.txt -o $out/link.csv' 'test -L $out/link.csv && grep -q victim $out/victim'
+row special "bbx-fuse fails: -o /dev/null kept" 4 '$fuse $in/notadump.txt -o /dev/null --meta /dev/null' 'test -c /dev/null'
+row special "bbx-fuse: -o /dev/null written" 0 '$fuse $in/crash.txt -o /dev/null --meta /dev/null' 'test -c /dev/null'
+row special "bbx-parse: -o a file, not a directory" 6 '$parse $in/crash.txt -o $out/victim' 'grep -q victim $out/victim'
+row special "bbx-sim: --truth /dev/null" 0 '$sim $in/scenario.json --truth /dev/null --samples /dev/null' 'test -c /dev/null'
+
+# ---- stdout write errors ----
+row stdout "bbx-calib selftest --json > /dev/full" 6 '$calib selftest $in/factory.txt --json > /dev/full'
+row stdout "bbx-fuse -o - > /dev/full" 6 '$fuse $in/crash.txt -o - > /dev/full'
+row stdout "bbx-sim summary > /dev/full" 6 '$sim $in/scenario.json --truth $out/t.csv --samples $out/s.csv > /dev/full'
+row stdout "bbx-parse --help > /dev/full" 6 '$parse --help > /dev/full'
+row stdout "bbx-calib apply to a closed stdout" 6 '$calib apply $in/crash_imu.csv -c $in/calib.json >&-'
+
+# ---- closed / odd stdin (3) ----
+for t in "parse - -o $out/p" "calib gyro -" "fuse - -o $out/x.csv" "sim - --truth $out/t.csv --samples $out/s.csv"; do
+  tool=${t%% *} args=${t#* }
+  row stdin "bbx-$tool: closed stdin (<&-)" 3 "\$$tool $args <&-"
+  row stdin "bbx-$tool: /dev/zero on stdin" 3 "\$$tool $args < /dev/zero"
+  row stdin "bbx-$tool: a directory on stdin" 3 "\$$tool $args < $in"
+  row stdin "bbx-$tool: /dev/zero as the input file" 3 "\$$tool ${args/-/\/dev\/zero}"
+  row stdin "bbx-$tool: a directory as the input file" 3 "\$$tool ${args/-/$in}"
+done
+row stdin "bbx-parse: a dump on stdin" 0 '$parse - -o $out/p < $in/crash.txt' 'test -s $out/p/imu.csv'
+
+# ---- absurd finite values / invalid calibration (4, sample or field named) ----
+row absurd "bbx-fuse: gyro 1e200 in a CSV" 4 '$fuse $in/absurd.csv --alignment seed -o $out/a.csv && false || { grep -q "line 4" $W/stderr 2>/dev/null; exit 4; }' '! test -e $out/a.csv'
+row absurd "bbx-fuse: gyro bias 1e200 in calib.json" 4 '$fuse $in/crash.txt --calib $in/cal_bias.json -o $out/a.csv' '! test -e $out/a.csv'
+row absurd "bbx-calib apply: gyro bias 1e200" 4 '$calib apply $in/crash_imu.csv -c $in/cal_bias.json -o $out/a.csv'
+row calibmatrix "bbx-fuse: singular accel matrix" 4 '$fuse $in/crash.txt --calib $in/cal_singular.json -o $out/a.csv'
+row calibmatrix "bbx-fuse: reflecting accel matrix" 4 '$fuse $in/crash.txt --calib $in/cal_reflect.json -o $out/a.csv'
+row calibmatrix "bbx-fuse: negative definite soft iron" 4 '$fuse $in/crash.txt --calib $in/cal_negdef.json -o $out/a.csv'
+row calibmatrix "bbx-calib check: reflecting accel matrix" 4 '$calib check $in/crash.txt -c $in/cal_reflect.json'
+row calibmatrix "bbx-calib export: singular accel matrix" 4 '$calib export -c $in/cal_singular.json --dir $out'
+row provenance "bbx-fuse: CSV without bbx provenance" 2 '$fuse $in/foreign.csv -o $out/a.csv'
+row provenance "bbx-fuse: same CSV with --alignment seed" 0 '$fuse $in/foreign.csv --alignment seed -o $out/a.csv' 'test -s $out/a.csv'
+
+# ---- export -> import round trip: every number of the second export within 1e-9 relative ----
+row roundtrip "bbx-calib export -> import -> export (1e-9 rel)" 0 'mkdir -p $out/e1 $out/e2 && $calib export -c $in/calib.json --dir $out/e1 && $calib import --acel $out/e1/calib_acel.txt --giro $out/e1/calib_giro.txt --mag $out/e1/calib_mag.txt -o $out/rt.json && $calib export -c $out/rt.json --dir $out/e2' 'for f in calib_acel calib_giro calib_mag; do paste $out/e1/$f.txt $out/e2/$f.txt | awk "{d=\$1-\$2; if (d<0) d=-d; a=\$1<0?-\$1:\$1; if (d>1e-9*a) exit 1}" || exit 1; done'
+
+# ---- oversized scenarios / out-of-range JSON numbers (4, JSON path named) ----
+row scenario "bbx-sim: duration_s 1e9 refused before running" 4 '$sim $in/scen_long.json --truth $out/t2.csv --samples $out/s2.csv' '! test -e $out/t2.csv'
+row scenario "bbx-sim: integer out of range" 4 '$sim $in/scen_int.json --truth $out/t2.csv --samples $out/s2.csv; r=$?; grep -q smplrt_div $W/stderr || exit 99; exit $r'
+row scenario "bbx-sim: number overflowing a double" 4 '$sim $in/scen_overflow.json --truth $out/t2.csv --samples $out/s2.csv'
+
+# ---- usage (2, option named) ----
+row usage "bbx-calib: unknown subcommand named" 2 '$calib frobnicate x; r=$?; grep -q frobnicate $W/stderr || exit 99; exit $r'
+
+# ---- disk full: a 64 KiB tmpfs (skipped with a message when it cannot be mounted) ----
+mkdir -p "$full"
+if mount -t tmpfs -o size=64k tmpfs "$full" 2>/dev/null; then
+  export full
+  "$parse" "$in/small.txt" -o "$full/p" 2>/dev/null
+  (cd "$full/p" && sha256sum * > "$W/previous-set")
+  row diskfull "bbx-parse: previous complete set kept" 6 '$parse $in/crash.txt -o $full/p' '(cd $full/p && sha256sum -c --quiet $W/previous-set) && [ $(ls -A $full/p | wc -l) = 5 ]'
+  row diskfull "bbx-fuse: no CSV, no sidecar" 6 '$fuse $in/crash.txt -o $full/o.csv' '! test -e $full/o.csv && ! test -e $full/o.json'
+  row diskfull "bbx-sim: no output" 6 '$sim $in/scenario.json --truth $full/t.csv --samples $full/s.csv' '! test -e $full/t.csv && ! test -e $full/s.csv'
+  rm -rf "$full/p"
+  head -c 60000 /dev/zero > "$full/filler" 2>/dev/null
+  row diskfull "bbx-calib factory: no calibration file" 6 '$calib factory $in/factory.txt -o $full/c.json' '! test -e $full/c.json'
+  umount "$full"
+else
+  echo "skip diskfull: cannot mount a tmpfs here (not root?); the four disk-full rows did not run"
+fi
+
+# ---- garbage dump of 100 MB within the memory bound (3 x input + 64 MiB) ----
+# A checksummed-looking garbage generated here (never committed): lines that almost parse.
+{ echo '#[bbx 1]#'; echo '#[m'
+  awk 'BEGIN{srand(7); for(i=0;i<3900000;i++){printf "%08x,%d,%d,%d *%04X\n", i, int(rand()*70000), -5, 3, int(rand()*65536)}}'
+  echo 'm]#'; echo '#[end]#'; } > "$W/garbage.txt"
+gb=$(stat -c %s "$W/garbage.txt")
+limit_kb=$(( (3 * gb) / 1024 + 65536 ))
+export limit_kb
+row memory "bbx-parse: $((gb / 1000000)) MB of garbage" 0 '/usr/bin/time -f "%M" -o $W/rss $parse $W/garbage.txt -o $out/g' '[ $(tail -1 $W/rss) -le $limit_kb ]'
+echo "     bbx-parse peak RSS $(tail -1 "$W/rss" 2>/dev/null) KiB for $gb bytes (bound $limit_kb KiB)"
+rm -f "$W/garbage.txt"
+
+echo "robustness: $cases cases, $failures failed"
+[ "$failures" -eq 0 ]
