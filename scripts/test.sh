@@ -3,7 +3,7 @@
 #  1. installs the Debian packages (scripts/install-deps.sh),
 #  2. builds Release and runs the whole ctest suite (unit + e2e),
 #  3. builds the unit tests with AddressSanitizer + UndefinedBehaviorSanitizer and runs them,
-#  4. runs the parser fuzzer (libFuzzer, clang) for BBX_FUZZ_SECONDS (default 60) on the corpus.
+#  4. runs the five reader fuzzers (libFuzzer, clang) for BBX_FUZZ_SECONDS (default 90) in total (split in fuzz/run.sh).
 # Build trees: build/release, build/asan, build/fuzz. Exit status non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,5 +23,5 @@ cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE e2e
 
-echo "== fuzz the dump parser for ${BBX_FUZZ_SECONDS:-60} s"
-bash fuzz/run.sh "${BBX_FUZZ_SECONDS:-60}" "$PWD/build/fuzz"
+echo "== fuzz every reader for ${BBX_FUZZ_SECONDS:-90} s"
+bash fuzz/run.sh "${BBX_FUZZ_SECONDS:-90}" "$PWD/build/fuzz"

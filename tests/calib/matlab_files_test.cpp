@@ -7,12 +7,13 @@
 
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/calib/matlab_files.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 namespace {
 
-constexpr double g0 = parse::standard_gravity_mps2;
+constexpr double g0 = imu::standard_gravity_mps2;
 
 // Export writes round-trip-exact digits (not MATLAB's 6 decimals): compare the numbers, each to
 // 1e-9 relative (issue 9: export -> import exact to 1e-9).
@@ -46,12 +47,12 @@ TEST(MatlabFiles, CalibAcelThesisValues) {
 TEST(MatlabFiles, CalibGiroUsesTheDatasheetSensitivity) {
   std::istringstream in("66.583000\n66.710000\n44.185000\n");
   const GyroCalibration c = import_calib_giro(in);
-  EXPECT_NEAR(c.bias_rads.x(), 66.583 / 131.0 * parse::rad_per_deg, 1e-15);
+  EXPECT_NEAR(c.bias_rads.x(), 66.583 / 131.0 * imu::rad_per_deg, 1e-15);
   expect_same_numbers(export_calib_giro(c), "66.583000\n66.710000\n44.185000\n");
   MatlabScales s;
   s.gyro_fs_code = 3;  // the same counts read at +-2000 dps mean 8x the rate (131/16.4)
   std::istringstream in2("66.583000\n66.710000\n44.185000\n");
-  EXPECT_NEAR(import_calib_giro(in2, s).bias_rads.x(), 66.583 / 16.4 * parse::rad_per_deg, 1e-15);
+  EXPECT_NEAR(import_calib_giro(in2, s).bias_rads.x(), 66.583 / 16.4 * imu::rad_per_deg, 1e-15);
 }
 
 TEST(MatlabFiles, CalibMagIsColumnMajorAndAppliedToRowVectors) {

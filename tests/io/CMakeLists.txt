@@ -21,3 +21,7 @@ add_test(NAME robustness.suite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE_DIR:bbx-parse>/..)
 set_tests_properties(robustness.suite PROPERTIES LABELS robustness TIMEOUT 180)
+add_test(NAME io.docs_match_outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_match_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:bbx-parse>/..)
+set_tests_properties(io.docs_match_outputs PROPERTIES LABELS io)

@@ -6,7 +6,8 @@
 #include <Eigen/SVD>
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -14,8 +15,8 @@ namespace {
 
 // Largest full scales of the MPU-9250 (+-16 g, +-2000 dps) and the AK8963 (+-4912 uT), product
 // specification / datasheet: an offset or bias beyond them could never have been measured.
-constexpr double max_accel_offset_mps2 = 16.0 * parse::standard_gravity_mps2;
-constexpr double max_gyro_bias_rads = 2000.0 * parse::rad_per_deg;
+constexpr double max_accel_offset_mps2 = 16.0 * imu::standard_gravity_mps2;
+constexpr double max_gyro_bias_rads = 2000.0 * imu::rad_per_deg;
 constexpr double max_mag_uT = 4912.0;
 // A scale factor outside [1/2, 2] is not a sensor error but a wrong unit or a broken file; the
 // fit gates refuse 10 % (AccelFitParams::max_scale_error).

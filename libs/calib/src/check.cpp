@@ -54,7 +54,7 @@ CommandResult check_command(const SampleInput& in, const Calibration& c,
     double worst = 0.0;
     for (const auto& iv : det.intervals)
       worst = std::max(worst, (iv.gyro_mean_rads - c.gyro.bias_rads).cwiseAbs().maxCoeff() /
-                                  parse::rad_per_deg);
+                                  imu::rad_per_deg);
     j["gyro"] = {{"static_intervals", det.intervals.size()}, {"static_rate_max_abs_dps", worst}};
     text += fmt::format("  gyro: {} static intervals, corrected rate max {:.4f} dps\n",
                         det.intervals.size(), worst);

@@ -43,9 +43,9 @@ SelfTests self_tests(const SampleInput& in, const FactoryInputs& f, std::vector<
 
 // Static averages (factory CF_GX..GZ or power-on OPC_GX..GZ) -> gyro bias at their own scale.
 std::optional<Eigen::Vector3d> gyro_bias_of(const StaticAverages& a) {
-  const auto lsb = parse::gyro_lsb_per_dps(a.gyro_fs_code);
+  const auto lsb = imu::gyro_lsb_per_dps(a.gyro_fs_code);
   if (!lsb) return std::nullopt;
-  return Eigen::Vector3d(a.gyro_raw / *lsb * parse::rad_per_deg);
+  return Eigen::Vector3d(a.gyro_raw / *lsb * imu::rad_per_deg);
 }
 
 std::string missing_text(const std::vector<std::string>& missing) {

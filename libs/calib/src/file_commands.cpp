@@ -2,6 +2,7 @@
 #include <bbx/calib/command.hpp>
 
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -67,9 +68,13 @@ CommandResult import_command(const MatlabInputs& in, Calibration c, const Import
 
 std::vector<std::pair<std::string, std::string>> export_files(const Calibration& c, const MatlabScales& s) {
   std::vector<std::pair<std::string, std::string>> files;
-  if (c.accel.calibrated) files.emplace_back("calib_acel.txt", export_calib_acel(c.accel, s));
-  if (c.gyro.calibrated) files.emplace_back("calib_giro.txt", export_calib_giro(c.gyro, s));
-  if (c.mag.calibrated) files.emplace_back("calib_mag.txt", export_calib_mag(c.mag, s));
+  try {
+    if (c.accel.calibrated) files.emplace_back("calib_acel.txt", export_calib_acel(c.accel, s));
+    if (c.gyro.calibrated) files.emplace_back("calib_giro.txt", export_calib_giro(c.gyro, s));
+    if (c.mag.calibrated) files.emplace_back("calib_mag.txt", export_calib_mag(c.mag, s));
+  } catch (const std::invalid_argument& e) {  // e.g. a misalignment calib_acel.txt cannot hold
+    throw io::Failure(io::ExitCode::invalid, std::string("export: ") + e.what());
+  }
   return files;
 }
 

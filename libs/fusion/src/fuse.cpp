@@ -6,7 +6,8 @@
 
 #include <fmt/format.h>
 
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::fusion {
 
@@ -15,11 +16,11 @@ namespace {
 // Twice the largest full scale of each sensor (MPU-9250 +-16 g / +-2000 dps; AK8963 32760
 // counts x 0.15 uT x the largest ASA factor 1.5): no calibration can make a reading beyond
 // this physically possible, so it is a corrupted or fabricated input, not a hard manoeuvre.
-const double max_accel_mps2 = 2.0 * *parse::accel_full_scale_g(3) * parse::standard_gravity_mps2;
-const double max_gyro_rads = 2.0 * *parse::gyro_full_scale_dps(3) * parse::rad_per_deg;
-const double max_mag_uT = 2.0 * *parse::mag_max_abs_counts(16) * *parse::mag_uT_per_lsb(16) * 1.5;
+const double max_accel_mps2 = 2.0 * *imu::accel_full_scale_g(3) * imu::standard_gravity_mps2;
+const double max_gyro_rads = 2.0 * *imu::gyro_full_scale_dps(3) * imu::rad_per_deg;
+const double max_mag_uT = 2.0 * *imu::mag_max_abs_counts(16) * *imu::mag_uT_per_lsb(16) * 1.5;
 
-std::string sample_name(std::size_t k, const parse::ImuSample& s) {
+std::string sample_name(std::size_t k, const imu::ImuSample& s) {
   return fmt::format("sample {} (index {}, line {})", k, s.index, s.line);
 }
 
@@ -41,7 +42,7 @@ std::vector<std::string> FuseParams::validate() const {
   return reasons;
 }
 
-FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& params) {
+FusionResult fuse(std::span<const imu::ImuSample> samples, const FuseParams& params) {
   FusionResult result;
   result.samples.reserve(samples.size());
   auto streamed = fuse(samples, params, [&result](const OrientationSample& s) {
@@ -51,7 +52,7 @@ FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& p
   return streamed;
 }
 
-FusionResult fuse(std::span<const parse::ImuSample> samples, const FuseParams& params,
+FusionResult fuse(std::span<const imu::ImuSample> samples, const FuseParams& params,
                   const OrientationSink& sink) {
   if (const auto reasons = params.validate(); !reasons.empty()) {
     std::string text = "invalid fusion parameters:";

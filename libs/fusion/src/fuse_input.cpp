@@ -34,7 +34,7 @@ bool has_bbx_provenance(const io::Input& in, bool is_dump) {
 }
 
 struct Samples {
-  std::vector<parse::ImuSample> samples;
+  std::vector<imu::ImuSample> samples;
   std::optional<parse::ParseResult> dump;
   ojson meta;
 };

@@ -11,7 +11,7 @@ namespace bbx::sim {
 namespace {
 constexpr double internal_rate_hz = 1000.0;  // MPU-9250 internal sample rate with the DLPF on
 // Kept per tick: truth, decoded sample, registers, bias and offset; plus the CSV text lines.
-constexpr double bytes_per_tick = static_cast<double>(sizeof(TruthState) + sizeof(parse::ImuSample) +
+constexpr double bytes_per_tick = static_cast<double>(sizeof(TruthState) + sizeof(imu::ImuSample) +
                                                       sizeof(TickRegisters) + 2 * sizeof(Eigen::Vector3d)) +
                                   512.0;
 }  // namespace

@@ -5,13 +5,14 @@
 #include <bbx/calib/calibration.hpp>
 #include <bbx/calib/command.hpp>
 #include <bbx/calib/sample_input.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
 struct CheckParams {
   /// |a| the corrected accelerometer must read in static intervals [m/s^2].
-  double gravity_mps2 = parse::standard_gravity_mps2;
+  double gravity_mps2 = imu::standard_gravity_mps2;
   /// Largest rms of |a_corrected| - g over the static intervals [mg], > 0. 20 mg is ~1.1 deg of
   /// tilt error, the level at which the accelerometer fit gates also refuse a calibration.
   double accel_residual_max_mg = 20.0;

@@ -10,7 +10,8 @@
 #include <bbx/calib/calibration.hpp>
 #include <bbx/calib/sample_input.hpp>
 #include <bbx/io/exit_code.hpp>
-#include <bbx/parse/scales.hpp>
+#include <bbx/imu/scales.hpp>
+#include <bbx/imu/units.hpp>
 
 namespace bbx::calib {
 
@@ -34,7 +35,7 @@ struct StartParams {
 
 struct FitCommandParams {
   std::string method;                                     ///< per sensor, see each function
-  double gravity_mps2 = parse::standard_gravity_mps2;     ///< |a| the accelerometer is fit to
+  double gravity_mps2 = imu::standard_gravity_mps2;     ///< |a| the accelerometer is fit to
   std::optional<double> field_uT;                         ///< expected local field (x1.5 check)
 };
 
