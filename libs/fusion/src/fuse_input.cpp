@@ -28,9 +28,14 @@ ojson matrix_json(const Eigen::Matrix3d& m) {
 }
 ojson vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-// bbx provenance: a dump, or an imu.csv whose first line is bbx-parse's provenance comment.
+// bbx provenance: a dump, or an imu.csv written by bbx-parse: its provenance comment line, or
+// (headers on line 1, provenance in parse-report.json) bbx-parse's own full header, whose
+// sram_address and line columns no foreign logger writes.
 bool has_bbx_provenance(const io::Input& in, bool is_dump) {
-  return is_dump || std::string_view(in.bytes).starts_with("# bbx-parse ");
+  const std::string_view text(in.bytes);
+  if (is_dump || text.starts_with("# bbx-parse ")) return true;
+  const std::string_view header = text.substr(0, text.find('\n'));
+  return header.starts_with("index,t_s,ax_mps2,") && header.ends_with(",flags,sram_address,line");
 }
 
 struct Samples {
