@@ -1,32 +1,59 @@
 #!/usr/bin/env bash
-# Build the parser fuzzer with clang (libFuzzer + ASan + UBSan) and run it for N seconds
-# (default 60) on a copy of the seed corpus from testdata/. Fails on any crash, leak, timeout or
-# sanitizer report (libFuzzer exits non-zero and leaves crash-*/leak-*/timeout-* files).
+# Build every libFuzzer target with clang (libFuzzer + ASan + UBSan) and run each for its share of
+# SECONDS (default 90) on a copy of its seed corpus from testdata/. Fails on any crash, leak,
+# timeout or sanitizer report (libFuzzer exits non-zero and leaves crash-*/leak-*/timeout-* files).
 #   fuzz/run.sh [SECONDS] [BUILD_DIR]
+# Time split (percent of SECONDS), where the inputs are richest and the code deepest:
+#   dump 50 (the dump grammar: sections, records, ring unrolling, every writer), imu.csv 20 (two
+#   readers and the whole fuse driver), calibration JSON 10, scenario JSON 10, MATLAB txt 10.
 set -euo pipefail
-seconds=${1:-60}
+seconds=${1:-90}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${2:-$root/build-fuzz}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DBBX_BUILD_FUZZ=ON \
   -DBBX_BUILD_TESTS=OFF -DBBX_BUILD_BENCH=OFF -DBBX_BUILD_RIG=OFF >/dev/null
-cmake --build "$build" --target bbx_parse_fuzz -j2
+targets="bbx_parse_fuzz bbx_imu_csv_fuzz bbx_calib_json_fuzz bbx_scenario_json_fuzz bbx_matlab_txt_fuzz"
+# shellcheck disable=SC2086
+cmake --build "$build" --target $targets -j2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/corpus" "$work/artifacts"
-find "$root/testdata" -maxdepth 2 -type f -name '*.txt' -exec cp {} "$work/corpus/" \;
-cp "$root"/fuzz/corpus/* "$work/corpus/"  # regressions found by earlier runs
-cd "$work"
+seed() {  # seed DIR FILE...: copy existing seed files into a corpus directory
+  local dir=$1
+  shift
+  mkdir -p "$dir"
+  for f in "$@"; do [ -f "$f" ] && cp "$f" "$dir/$(echo "$f" | tr / _)"; done
+  return 0
+}
+seed "$work/dump" "$root"/testdata/*.txt "$root"/testdata/corrupt/*.txt "$root"/fuzz/corpus/*
+seed "$work/imu_csv" "$root"/testdata/ref/madgwick_input.csv
+head -c 20000 "$root/testdata/ref/madgwick_input.csv" > "$work/imu_csv/small.csv"
+seed "$work/calib_json" "$root"/testdata/calib/*.json
+printf '%s\n' '{"format":"bbx-calibration","schema_version":1,"gyro":{"calibrated":true,"frame":"mpu","method":"mean","model":"bias","bias_rads":[0.01,0,0]},"accel":{"calibrated":false,"frame":"mpu","method":"","model":"","offset_mps2":[0,0,0],"matrix":[[1,0,0],[0,1,0],[0,0,1]]},"mag":{"calibrated":false,"frame":"mag","method":"","model":"","hard_iron_uT":[0,0,0],"soft_iron":[[1,0,0],[0,1,0],[0,0,1]],"field_uT":null}}' > "$work/calib_json/minimal.json"
+seed "$work/scenario_json" "$root"/testdata/scenarios/*.json
+seed "$work/matlab_txt"
+printf '179.26\n321.78\n2148.34\n0.000061\n0.000061\n0.000061\n' > "$work/matlab_txt/calib_acel.txt"
+printf '66.583\n66.71\n44.185\n' > "$work/matlab_txt/calib_giro.txt"
+mkdir -p "$work/artifacts"
 status=0
-"$build/fuzz/bbx_parse_fuzz" -max_total_time="$seconds" -max_len=65536 -timeout=10 \
-  -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/artifacts/" corpus \
-  >"$work/fuzz.log" 2>&1 || status=$?
-tail -n 25 "$work/fuzz.log"
+run() {  # run TARGET CORPUS PERCENT MAX_LEN
+  local t=$(( seconds * $3 / 100 ))
+  [ "$t" -ge 1 ] || t=1
+  echo "== $1: ${t}s, corpus $(ls "$work/$2" | wc -l) files, -max_len=$4"
+  "$build/fuzz/$1" -max_total_time="$t" -max_len="$4" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$work/artifacts/$1-" "$work/$2" >"$work/$1.log" 2>&1 || status=$?
+  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|ERROR|SUMMARY" "$work/$1.log" || true
+}
+run bbx_parse_fuzz dump 50 65536
+run bbx_imu_csv_fuzz imu_csv 20 16384
+run bbx_calib_json_fuzz calib_json 10 8192
+run bbx_scenario_json_fuzz scenario_json 10 8192
+run bbx_matlab_txt_fuzz matlab_txt 10 1024
 if [ "$status" -ne 0 ] || [ -n "$(ls -A "$work/artifacts")" ]; then
   mkdir -p "$root/build-fuzz-artifacts"
   cp -r "$work/artifacts/." "$root/build-fuzz-artifacts/" 2>/dev/null || true
-  cp "$work/fuzz.log" "$root/build-fuzz-artifacts/"
+  cp "$work"/*.log "$root/build-fuzz-artifacts/"
   echo "fuzz: FAILED (status $status); artifacts in $root/build-fuzz-artifacts" >&2
   exit 1
 fi
-echo "fuzz: ok, ${seconds}s without crash, leak or sanitizer report"
+echo "fuzz: ok, ${seconds}s over 5 targets without crash, leak or sanitizer report"

@@ -8,6 +8,7 @@ packages=(
   nlohmann-json3-dev libssl-dev libbenchmark-dev libmatio-dev
   clang libclang-rt-14-dev
   gcc-avr avr-libc arduino-core-avr libsimavr-dev libelf-dev
+  jq time  # tests/io: robustness and docs-vs-outputs suites
 )
 missing=()
 for p in "${packages[@]}"; do
