@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <bbx/fusion/compare.hpp>
 #include <bbx/fusion/fuse_input.hpp>
 #include <bbx/io/input.hpp>
 #include <bbx/io/output.hpp>
