@@ -525,7 +525,7 @@ int main(int argc, char** argv) {
   add_input_options(factory, o, true);
   auto* selftest = app.add_subcommand("selftest", "IMU and AK8963 self-test verdicts (and drift) from a dump");
   add_input_options(selftest, o, false);
-  auto* gyro = app.add_subcommand("gyro", "gyro bias from a static capture (eq. 2.10)");
+  auto* gyro = app.add_subcommand("gyro", "gyro bias from a static capture (thesis 2.10)");
   add_input_options(gyro, o, true);
   gyro->add_option("--method", o.gyro_method, "mean | static-intervals")->capture_default_str();
   auto* accel = app.add_subcommand("accel", "accelerometer calibration from static poses");

@@ -11,7 +11,7 @@
 #include <bbx/sim/csv.hpp>
 #include <bbx/sim/dump.hpp>
 #include <bbx/sim/scenario_json.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 namespace {
 

@@ -38,6 +38,17 @@ void BM_MagEllipsoidSym10k(benchmark::State& state) {
 }
 BENCHMARK(BM_MagEllipsoidSym10k)->Unit(benchmark::kMillisecond);
 
+void BM_MagEllipsoidSym10kHuber(benchmark::State& state) {
+  const auto p = points(10000);
+  bbx::calib::MagFitParams params;
+  params.robust_loss = "huber";
+  for (auto _ : state) {
+    auto r = bbx::calib::fit_mag_ellipsoid(p, "sym", params);
+    benchmark::DoNotOptimize(r.field_uT);
+  }
+}
+BENCHMARK(BM_MagEllipsoidSym10kHuber)->Unit(benchmark::kMillisecond);
+
 void BM_MagEllipsoidAuto10k(benchmark::State& state) {
   const auto p = points(10000);
   for (auto _ : state) {

@@ -1,5 +1,5 @@
 # bbx::fusion benchmarks (bench/README.md, "fusion").
-add_executable(bbx_fusion_bench madgwick_bench.cpp)
+add_executable(bbx_fusion_bench madgwick_bench.cpp format_bench.cpp)
 target_link_libraries(bbx_fusion_bench PRIVATE bbx::fusion benchmark::benchmark)
 bbx_target_warnings(bbx_fusion_bench)
 

@@ -130,7 +130,7 @@ void setup() {
   twi::begin(400000UL);
   gps::begin();
   probe_devices();
-  // Thesis 3.4: power on with the centre button held -> test menu.
+  // Thesis section 3.4: power on with the centre button held -> test menu.
   if (console::keypad_now() == console::kBtnCenter) {
     g_menu = Menu::test;
     g_selected = 3;

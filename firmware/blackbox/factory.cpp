@@ -147,10 +147,10 @@ bool mag_min_max() {
     if (half[k] <= 0) ok = false;
   }
   if (ok) {
-    const int32_t avg = (half[0] + half[1] + half[2]) / 3;
+    const int32_t avg = (half[0] + half[1] + half[2]) / 3;  // thesis 2.25
     for (uint8_t k = 0; k < 3; ++k) {
-      g_rec.h_off_x10[k] = int16_t((int32_t(mm[2 * k + 1]) + mm[2 * k]) * 10 / 2);  // eq. 2.22
-      g_rec.h_scale_x10[k] = int16_t((avg * 10 + half[k] / 2) / half[k]);          // eq. 2.24-2.25
+      g_rec.h_off_x10[k] = int16_t((int32_t(mm[2 * k + 1]) + mm[2 * k]) * 10 / 2);  // thesis 2.22
+      g_rec.h_scale_x10[k] = int16_t((avg * 10 + half[k] / 2) / half[k]);          // thesis 2.24
     }
   }
   g_rec.mag_ok = ok ? kCodeYes : kCodeNo;

@@ -331,7 +331,8 @@ void op_mag_capture(int32_t n) {
   out.println(F("22222 22222 22222"));
 }
 
-// --- o8: accelerometer capture for MATLAB least squares (eq. 2.14-2.17): per static pose, a
+// --- o8: accelerometer capture for MATLAB least squares (thesis 2.14, thesis 2.15, thesis 2.16,
+// thesis 2.17): per static pose, a
 // button press, 160 discarded samples, then 100 lines "pose ax ay az"; x ends.
 void op_accel_capture() {
   if (!imu_up(kTable32)) return;

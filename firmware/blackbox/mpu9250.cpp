@@ -224,7 +224,7 @@ void imu_self_test(ImuSelfTest* r) {
     const int32_t resp = int32_t(r->on[i]) - int32_t(r->off[i]);
     const bool is_gyro = i >= 3;
     if (r->code[i] != 0) {
-      // eq. 2.8 with FS = 0: ST_OTP = 2620 * 1.01^(code - 1)
+      // thesis 2.8 with FS = 0: ST_OTP = 2620 * 1.01^(code - 1)
       const float otp = 2620.0f * powf(1.01f, float(r->code[i]) - 1.0f);
       const float ratio = float(resp) / otp;
       r->ratio_pct[i] = int16_t(lroundf(ratio * 100.0f));
@@ -294,7 +294,7 @@ void mag_self_test(MagSelfTest* r) {
   if (s != twi::Status::ok || !r->data_ready) return;
   for (uint8_t i = 0; i < 3; ++i) {
     r->raw[i] = h[i];
-    // eq. 2.9: H_adj = H * ((ASA - 128) * 0.5 / 128 + 1), in integer arithmetic
+    // thesis 2.9: H_adj = H * ((ASA - 128) * 0.5 / 128 + 1), in integer arithmetic
     const int32_t num = int32_t(h[i]) * (int32_t(mag_state.asa[i]) + 128);
     r->adj[i] = int16_t(num / 256);
   }

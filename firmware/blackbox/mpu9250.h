@@ -54,7 +54,7 @@ struct ImuSelfTest {
   int16_t off[6];      // mean of 200 samples, self-test off: ax ay az gx gy gz (2 g, 250 dps)
   int16_t on[6];       // mean of 200 samples, self-test on
   uint8_t code[6];     // factory ST codes: SELF_TEST_X/Y/Z_ACCEL, SELF_TEST_X/Y/Z_GYRO
-  int16_t ratio_pct[6];  // 100 * response / ST_OTP (eq. 2.8); 0 if the code is 0
+  int16_t ratio_pct[6];  // 100 * response / ST_OTP (thesis 2.8); 0 if the code is 0
   bool pass;
   twi::Status bus;
 };
@@ -62,7 +62,7 @@ void imu_self_test(ImuSelfTest* r);
 
 struct MagSelfTest {
   int16_t raw[3];  // as read, 16-bit
-  int16_t adj[3];  // ASA-adjusted (eq. 2.9)
+  int16_t adj[3];  // ASA-adjusted (thesis 2.9)
   bool pass;       // datasheet / thesis Table 2.2 limits for 16-bit output
   bool data_ready;
   twi::Status bus;

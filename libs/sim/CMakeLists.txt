@@ -11,8 +11,10 @@ add_library(bbx_sim
   src/scenario.cpp
   src/scenario_builders.cpp
   src/scenario_json.cpp
-  src/simulate.cpp
-  src/simulation.cpp
+  src/scenario_json_write.cpp
+  src/scenario_segments_json.cpp
+  src/offline_run.cpp
+  src/device_model.cpp
   src/trajectory.cpp
 )
 add_library(bbx::sim ALIAS bbx_sim)

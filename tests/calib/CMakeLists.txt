@@ -15,6 +15,7 @@ add_executable(bbx_calib_tests
 )
 target_link_libraries(bbx_calib_tests PRIVATE bbx::calib Ceres::ceres GTest::gtest GTest::gtest_main)
 target_compile_definitions(bbx_calib_tests PRIVATE BBX_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/testdata")
+target_include_directories(bbx_calib_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/calib/src)  # cost_functions.hpp
 bbx_target_warnings(bbx_calib_tests)
 gtest_discover_tests(bbx_calib_tests PROPERTIES LABELS calib DISCOVERY_TIMEOUT 60)
 

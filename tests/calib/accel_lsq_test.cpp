@@ -1,8 +1,9 @@
-// Accelerometer least squares (eq. 2.14-2.17, Ceres LM) on constructed static poses.
+// Accelerometer least squares (thesis 2.14, thesis 2.15, thesis 2.16, thesis 2.17, Ceres LM) on
+// constructed static poses.
 #include <gtest/gtest.h>
 
 #include <bbx/calib/accel_fit.hpp>
-#include <bbx/calib/cost_functions.hpp>
+#include "cost_functions.hpp"
 
 #include "constructed.hpp"
 
@@ -32,7 +33,7 @@ TEST(AccelCost, AxisNormCostIsEquation216) {
 }
 
 TEST(AccelLsq, AxisModelRecoversConstructedParametersExactly) {
-  const Eigen::Vector3d off(0.107, 0.188, 1.307);  // thesis eq. 4.3 in m/s^2 (approx.)
+  const Eigen::Vector3d off(0.107, 0.188, 1.307);  // thesis 4.3 in m/s^2 (approx.)
   const Eigen::Matrix3d M = Eigen::Vector3d(1.004, 0.997, 1.006).asDiagonal();
   const auto a = poses(14, off, M);
   AccelFitParams p;

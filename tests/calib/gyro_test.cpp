@@ -1,4 +1,4 @@
-// Gyro bias (eq. 2.10) and static-interval detection on constructed signals.
+// Gyro bias (thesis 2.10) and static-interval detection on constructed signals.
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -43,7 +43,7 @@ Capture capture(std::size_t n, const Eigen::Vector3d& bias, double sigma_dps,
 }
 
 TEST(GyroBias, MeanOfStaticCaptureIsEquation210) {
-  // Noise-free: the mean is exactly the bias (thesis eq. 4.1 counts at 131 LSB/dps).
+  // Noise-free: the mean is exactly the bias (thesis 4.1 counts at 131 LSB/dps).
   const Eigen::Vector3d bias = Eigen::Vector3d(66.583, 66.710, 44.185) / 131.0 * dps;
   std::vector<Eigen::Vector3d> g(1000, bias);
   g[10] += Eigen::Vector3d(1e-4, 0, 0);

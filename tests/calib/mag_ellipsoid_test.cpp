@@ -1,9 +1,11 @@
 // Ellipsoid fit (magcal-equivalent) on constructed ellipsoids, and the data-sufficiency gates.
 #include <gtest/gtest.h>
 
+#include <deque>
+
 #include <ceres/ceres.h>
 
-#include <bbx/calib/cost_functions.hpp>
+#include "cost_functions.hpp"
 #include <bbx/calib/mag_fit.hpp>
 #include <bbx/calib/mag_quality.hpp>
 #include <bbx/imu/scales.hpp>
@@ -19,7 +21,7 @@ Eigen::Matrix3d soft_iron_W() {
   W << 0.96, 0.02, -0.015, 0.02, 1.09, 0.01, -0.015, 0.01, 0.95;  // symmetric distortion
   return W;
 }
-const Eigen::Vector3d hard_iron{14.6, 17.1, -38.4};  // thesis eq. 4.4 in uT (approx.)
+const Eigen::Vector3d hard_iron{14.6, 17.1, -38.4};  // thesis 4.4 in uT (approx.)
 
 TEST(MagEllipsoid, SymRecoversConstructedEllipsoidExactly) {
   const auto pts = test::distorted_sphere(test::fibonacci_sphere(2000), 30.0, soft_iron_W(), hard_iron);
@@ -88,6 +90,63 @@ TEST(EllipsoidCost, CompressedFormGivesTheSameLmSolutionAsTheFullResidual) {
   const auto [pb, cb] = solve(true);
   for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_NEAR(pa[i], pb[i], 1e-9) << i;
   EXPECT_NEAR(ca, cb, 1e-12 * ca);
+}
+
+TEST(EllipsoidCost, PerPointResidualsGiveTheSameLmSolutionAsTheFullResidual) {
+  // Oracle: the plain N-residual block; the per-point blocks (the shape that takes a loss) must
+  // reach the same least-squares solution from the same start.
+  const auto pts = test::distorted_sphere(test::fibonacci_sphere(3000), 1.0, soft_iron_W(),
+                                          Eigen::Vector3d(0.1, -0.2, 0.05), 0.02, 3);
+  const cost::EllipsoidRadialCost full(pts, cost::EllipsoidShape::sym);
+  auto solve = [&](bool per_point) {
+    std::vector<double> p{0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0};
+    std::deque<cost::EllipsoidPointCost> costs;
+    ceres::Problem::Options po;
+    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    ceres::Problem problem(po);
+    if (per_point) {
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        problem.AddResidualBlock(&costs.emplace_back(full, i), nullptr, p.data());
+      }
+    } else {
+      problem.AddResidualBlock(const_cast<cost::EllipsoidRadialCost*>(&full), nullptr, p.data());
+    }
+    ceres::Solver::Options o;
+    o.linear_solver_type = ceres::DENSE_QR;
+    o.function_tolerance = 1e-14;
+    o.parameter_tolerance = 1e-14;
+    o.logging_type = ceres::SILENT;
+    ceres::Solver::Summary s;
+    ceres::Solve(o, &problem, &s);
+    EXPECT_TRUE(s.IsSolutionUsable());
+    return std::make_pair(p, s.final_cost);
+  };
+  const auto [pa, ca] = solve(false);
+  const auto [pb, cb] = solve(true);
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_NEAR(pa[i], pb[i], 1e-9) << i;
+  EXPECT_NEAR(ca, cb, 1e-9 * ca);
+}
+
+TEST(MagEllipsoid, RobustLossResistsDisturbedSamples) {
+  // 3 % of the samples disturbed by a passing magnet (+40 % of the field along one direction):
+  // least squares is pulled towards them, a Huber or Cauchy loss much less.
+  auto pts = test::distorted_sphere(test::fibonacci_sphere(4000), 30.0, soft_iron_W(), hard_iron,
+                                    0.2, 21);
+  for (std::size_t i = 0; i < pts.size(); i += 33) pts[i] += Eigen::Vector3d(12.0, 0.0, 0.0);
+  MagFitParams plain;
+  plain.max_residual_percent = 100.0;
+  const double e_plain = (fit_mag_ellipsoid(pts, "sym", plain).hard_iron_uT - hard_iron).norm();
+  for (const char* loss : {"huber", "cauchy"}) {
+    MagFitParams robust = plain;
+    robust.robust_loss = loss;
+    const MagFitResult r = fit_mag_ellipsoid(pts, "sym", robust);
+    const double e = (r.hard_iron_uT - hard_iron).norm();
+    EXPECT_LT(e, 0.5 * e_plain) << loss << ": " << e << " uT vs " << e_plain << " uT";
+    EXPECT_LT(e, 0.3) << loss;
+  }
+  MagFitParams bad;
+  bad.robust_loss = "tukey";
+  EXPECT_THROW((void)fit_mag_ellipsoid(pts, "sym", bad), std::invalid_argument);
 }
 
 TEST(MagQuality, CoverageOfFullSphereCapAndCircle) {

@@ -1,4 +1,5 @@
-// Min/max (eq. 2.22-2.25) and Appendix A calibracao_lq on constructed data.
+// Min/max (thesis 2.22, thesis 2.23, thesis 2.24, thesis 2.25) and Appendix A calibracao_lq on
+// constructed data.
 #include <gtest/gtest.h>
 
 #include <bbx/calib/mag_fit.hpp>
@@ -53,7 +54,7 @@ TEST_F(LqTest, PublishedAlgebraOfAppendixA) {
   EXPECT_NEAR(t.teta[5], centre.x() * centre.x() + a * centre.y() * centre.y() +
                              b * centre.z() * centre.z() - rx2, 1e-6);
   EXPECT_LT((t.centre - centre).norm(), 1e-9);  // xc = -c/2, yc = -d/(2a), zc = -e/(2b)
-  EXPECT_NEAR(t.radius_sq.x(), rx2, 1e-7);      // xrq (Eq6)
+  EXPECT_NEAR(t.radius_sq.x(), rx2, 1e-7);      // xrq (calibracao_lq %Eq6)
   EXPECT_NEAR(t.radius_sq.y(), ry2, 1e-7);      // yrq = xrq/a
   EXPECT_NEAR(t.radius_sq.z(), rz2, 1e-7);      // zrq = xrq/b
   EXPECT_NEAR(t.published_scale(0, 0), 1.0 / rx2, 1e-15);  // h_sc = diag(1/xrq, ...)

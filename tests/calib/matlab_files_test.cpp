@@ -14,7 +14,7 @@ namespace {
 constexpr double g0 = imu::standard_gravity_mps2;
 
 TEST(MatlabFiles, CalibAcelThesisValues) {
-  // Eq. 4.2 written by the six-point script: offsets in counts, scale 1/16384 per count (+-2 g).
+  // thesis 4.2 written by the six-point script: offsets in counts, scale 1/16384 per count (+-2 g).
   std::istringstream in("179.260000\n321.780000\n2148.340000\n0.000061\n0.000061\n0.000061\n");
   const AccelCalibration c = import_calib_acel(in);
   EXPECT_NEAR(c.offset_mps2.x(), 179.26 / 16384.0 * g0, 1e-12);

@@ -1,4 +1,4 @@
-// Six-point accelerometer calibration, thesis eq. 2.12-2.13, on constructed readings.
+// Six-point accelerometer calibration, thesis 2.12, thesis 2.13, on constructed readings.
 #include <gtest/gtest.h>
 
 #include <bbx/calib/accel_fit.hpp>
@@ -9,7 +9,7 @@ namespace bbx::calib {
 namespace {
 
 // Readings in counts built from a known offset and half range per axis (the thesis's six-point
-// offsets, eq. 4.2, and 1 g = 16384 counts at +-2 g), cross-axis components arbitrary.
+// offsets, thesis 4.2, and 1 g = 16384 counts at +-2 g), cross-axis components arbitrary.
 SixPointReadings thesis_like_counts() {
   const Eigen::Vector3d off(179.26, 321.78, 2148.34);
   const Eigen::Vector3d half(16384.0, 16300.0, 16500.0);
@@ -25,7 +25,7 @@ SixPointReadings thesis_like_counts() {
 
 TEST(SixPoint, TermsAreEquations212And213) {
   const SixPointTerms t = six_point_terms(thesis_like_counts());
-  // eq. 2.12: (L1x + L2x)/2 etc.; eq. 2.13: (L1x - L2x)/2 = 1/m.
+  // thesis 2.12: (L1x + L2x)/2 etc.; thesis 2.13: (L1x - L2x)/2 = 1/m.
   EXPECT_DOUBLE_EQ(t.offset.x(), ((179.26 + 16384.0) + (179.26 - 16384.0)) / 2.0);
   EXPECT_DOUBLE_EQ(t.offset.y(), ((321.78 + 16300.0) + (321.78 - 16300.0)) / 2.0);
   EXPECT_DOUBLE_EQ(t.offset.z(), ((2148.34 + 16500.0) + (2148.34 - 16500.0)) / 2.0);
@@ -36,7 +36,7 @@ TEST(SixPoint, TermsAreEquations212And213) {
 
 TEST(SixPoint, MatchesAppendixAScriptOnItsSampleOrder) {
   // Appendix A's calib_accel_6_points uses axplus(1), axminus(1), ... with
-  // accel_scale = 1/((plus - minus)/2): for +-16384 counts that is 1/16384 = 0.000061 (eq. 4.2).
+  // accel_scale = 1/((plus - minus)/2): for +-16384 counts that is 1/16384 = 0.000061 (thesis 4.2).
   SixPointReadings r;
   r.x_up.x() = 16384.0 + 179.26;
   r.x_down.x() = -16384.0 + 179.26;

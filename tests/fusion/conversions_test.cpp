@@ -1,5 +1,5 @@
 // Euler conversion (x-io quatern2euler(quaternConj(q))), quaternion helpers and axis alignment,
-// against hand-built rotations (thesis eq. 2.26 matrices) and the thesis's alignment list.
+// against hand-built rotations (thesis 2.26 matrices) and the thesis's alignment list.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 double rad(double deg) { return deg * pi / 180.0; }
 
-// Thesis eq. 2.26, written out here (not via Eigen's AngleAxis).
+// thesis 2.26, written out here (not via Eigen's AngleAxis).
 Eigen::Matrix3d rx(double a) {
   Eigen::Matrix3d m;
   m << 1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a);

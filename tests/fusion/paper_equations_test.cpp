@@ -1,10 +1,12 @@
 // Acceptance 1: the first steps of both filters, computed here independently from Madgwick's
 // 2010 report, agree with bbx::fusion::Madgwick to 1e-12.
-// Independence: the test writes the report's objective functions (eq. 25, 29) itself and gets
+// Independence: the test writes the report's objective functions (Madgwick2010 (25), Madgwick2010
+// (29)) itself and gets
 // their Jacobians by forward-mode automatic differentiation (exact to rounding) instead of
-// using a hand expansion, so a wrong term in the library's expanded eq. 26/30 -- or the C
+// using a hand expansion, so a wrong term in the library's expanded Madgwick2010 (26),
+// Madgwick2010 (30) -- or the C
 // version's missing factor 2 in the field terms -- would show up. Quaternion products are
-// written out from thesis eq. 2.33.
+// written out from thesis 2.33.
 #include <array>
 #include <cmath>
 #include <random>
@@ -22,7 +24,7 @@ using Ad = Eigen::AutoDiffScalar<Eigen::Vector4d>;
 template <typename T>
 using Quat = std::array<T, 4>;  // w, x, y, z
 
-// Hamilton product, thesis eq. 2.33 / report eq. 3 (written out independently of the library).
+// Hamilton product, thesis 2.33 / Madgwick2010 (3) (written out independently of the library).
 template <typename T>
 Quat<T> mul(const Quat<T>& a, const Quat<T>& b) {
   return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
@@ -35,8 +37,10 @@ Quat<T> conj(const Quat<T>& q) {
   return {q[0], -q[1], -q[2], -q[3]};
 }
 
-// Report eq. 25 (gravity, E g = [0 0 0 1]) and eq. 29 (field, E b = [0 bx 0 bz]) as printed,
-// in the report's 1-based q1..q4 = w, x, y, z. They are eq. 24 (q* (x) d (x) q - s) simplified
+// Madgwick2010 (25) (gravity, E g = [0 0 0 1]) and Madgwick2010 (29) (field,
+// E b = [0 bx 0 bz]) as printed,
+// in the report's 1-based q1..q4 = w, x, y, z. They are Madgwick2010 (24) (q* (x) d (x) q - s)
+// simplified
 // with |q| = 1; the test checks that equivalence separately below.
 template <typename T>
 std::array<T, 3> f_g(const Quat<T>& q, const Eigen::Vector3d& a) {
@@ -52,7 +56,8 @@ std::array<T, 3> f_b(const Quat<T>& q, double bx, double bz, const Eigen::Vector
           T(2.0 * bx * (q1 * q3 + q2 * q4) + 2.0 * bz * (0.5 - q2 * q2 - q3 * q3) - m[2])};
 }
 
-// Value and Jacobian (eq. 26 / 30, here by forward-mode autodiff instead of the printed
+// Value and Jacobian (Madgwick2010 (26), Madgwick2010 (30), here by forward-mode autodiff instead
+// of the printed
 // expansion) of an objective. The reference b is held constant, as in the report.
 template <typename F>
 void value_and_jacobian(const Eigen::Vector4d& q, F&& fn, Eigen::Vector3d& f,
@@ -69,26 +74,26 @@ void value_and_jacobian(const Eigen::Vector4d& q, F&& fn, Eigen::Vector3d& f,
 Eigen::Vector4d reference_step(const Eigen::Vector4d& q, const Eigen::Vector3d& gyro_rads,
                                const Eigen::Vector3d& accel, const Eigen::Vector3d* mag,
                                double beta, double dt_s) {
-  const Eigen::Vector3d a = accel / accel.norm();  // eq. 25 uses normalised measurements
+  const Eigen::Vector3d a = accel / accel.norm();  // Madgwick2010 (25) uses normalised measurements
   Eigen::Vector3d fg;
   Eigen::Matrix<double, 3, 4> jg;
   value_and_jacobian(q, [&a](const Quat<Ad>& qa) { return f_g(qa, a); }, fg, jg);
-  Eigen::Vector4d grad = jg.transpose() * fg;  // eq. 20
+  Eigen::Vector4d grad = jg.transpose() * fg;  // Madgwick2010 (20)
   if (mag != nullptr) {
     const Eigen::Vector3d m = *mag / mag->norm();
     const Quat<double> qq{q[0], q[1], q[2], q[3]};
-    const Quat<double> h = mul(mul(qq, Quat<double>{0.0, m[0], m[1], m[2]}), conj(qq));  // eq. 45
-    const double bx = std::sqrt(h[1] * h[1] + h[2] * h[2]), bz = h[3];                  // eq. 46
+    const Quat<double> h = mul(mul(qq, Quat<double>{0.0, m[0], m[1], m[2]}), conj(qq));  // Madgwick2010 (45)
+    const double bx = std::sqrt(h[1] * h[1] + h[2] * h[2]), bz = h[3];                  // Madgwick2010 (46)
     Eigen::Vector3d fb;
     Eigen::Matrix<double, 3, 4> jb;
     value_and_jacobian(q, [&](const Quat<Ad>& qa) { return f_b(qa, bx, bz, m); }, fb, jb);
-    grad += jb.transpose() * fb;  // eq. 34: J_gb^T f_gb = J_g^T f_g + J_b^T f_b
+    grad += jb.transpose() * fb;  // Madgwick2010 (34): J_gb^T f_gb = J_g^T f_g + J_b^T f_b
   }
   const Quat<double> qq{q[0], q[1], q[2], q[3]};
   const Quat<double> qw = mul(qq, Quat<double>{0.0, gyro_rads[0], gyro_rads[1], gyro_rads[2]});
   const Eigen::Vector4d q_dot = 0.5 * Eigen::Vector4d(qw[0], qw[1], qw[2], qw[3]) -
-                                beta * grad / grad.norm();  // eq. 12, 43-44
-  const Eigen::Vector4d q_next = q + q_dot * dt_s;          // eq. 42
+                                beta * grad / grad.norm();  // Madgwick2010 (12), Madgwick2010 (43)
+  const Eigen::Vector4d q_next = q + q_dot * dt_s;          // Madgwick2010 (42)
   return q_next / q_next.norm();
 }
 
@@ -132,7 +137,8 @@ TEST_P(PaperEquations, FirstStepsAgreeTo1e12) {
   EXPECT_GT((ref_marg - q0).norm(), 1e-3);
 }
 
-// Eq. 25 and 29 are eq. 24 simplified with |q| = 1: check that on unit quaternions.
+// Madgwick2010 (25), Madgwick2010 (29) are Madgwick2010 (24) simplified with |q| = 1: check that
+// on unit quaternions.
 TEST(PaperEquations, SimplifiedObjectivesEqualQuaternionForm) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n01(0.0, 1.0);

@@ -16,7 +16,7 @@
 #include <bbx/imu/scales.hpp>
 #include <bbx/imu/units.hpp>
 #include <bbx/sim/scenario_json.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 namespace {
 

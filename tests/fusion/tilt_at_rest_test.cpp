@@ -1,12 +1,13 @@
 // Acceptance 4: at rest, fused roll/pitch agree with the accelerometer tilt formulas of thesis
-// eq. 2.41-2.42 to 0.1 deg.
-// Eq. 2.40 models the normalised specific force as [-sin(theta)cos(phi), sin(phi),
+// thesis 2.41, thesis 2.42 to 0.1 deg.
+// thesis 2.40 models the normalised specific force as [-sin(theta)cos(phi), sin(phi),
 // cos(theta)cos(phi)], i.e. nwu_from_f = Rz(psi) Rx(phi) Ry(theta) (a Z-X-Y sequence), while the
 // filter's Euler output is Z-Y-X (docs/conventions.md). Both agree for a tilt about one axis;
 // for a compound tilt the test compares like with like:
-//  - thesis eq. 2.41-2.42 vs the same Z-X-Y angles taken from the fused quaternion, and
+//  - thesis 2.41, thesis 2.42 vs the same Z-X-Y angles taken from the fused quaternion, and
 //  - the Z-Y-X output roll_deg/pitch_deg vs the Z-Y-X accelerometer formulas.
-// Eq. 2.41 as printed divides by sqrt(Gx^2 + Gy^2); eq. 2.40 gives sqrt(Gx^2 + Gz^2) (= cos phi),
+// thesis 2.41 as printed divides by sqrt(Gx^2 + Gy^2); thesis 2.40 gives sqrt(Gx^2 + Gz^2) (= cos
+// phi),
 // which is used here (the printed form returns +-45 deg for any pure roll).
 #include <cmath>
 #include <iostream>
@@ -55,7 +56,7 @@ TEST_P(TiltAtRest, MatchesAccelerometerTiltTo0_1Deg) {
   g /= n;
   zyx_roll /= n, zyx_pitch /= n, zxy_roll /= n, zxy_pitch /= n;
 
-  // Thesis eq. 2.41 (corrected denominator) and eq. 2.42.
+  // thesis 2.41 (corrected denominator) and thesis 2.42.
   const double phi_241 = std::atan(g.y() / std::sqrt(g.x() * g.x() + g.z() * g.z())) * deg;
   const double theta_242 = std::atan(-g.x() / g.z()) * deg;
   // Z-Y-X tilt from the accelerometer.
@@ -66,12 +67,12 @@ TEST_P(TiltAtRest, MatchesAccelerometerTiltTo0_1Deg) {
   EXPECT_NEAR(zxy_pitch, theta_242, 0.1) << c.name;
   EXPECT_NEAR(zyx_roll, roll_zyx_acc, 0.1) << c.name;
   EXPECT_NEAR(zyx_pitch, pitch_zyx_acc, 0.1) << c.name;
-  if (c.single_axis) {  // the reported roll_deg/pitch_deg themselves vs eq. 2.41-2.42
+  if (c.single_axis) {  // the reported roll_deg/pitch_deg themselves vs thesis 2.41, thesis 2.42
     EXPECT_NEAR(zyx_roll, phi_241, 0.1) << c.name;
     EXPECT_NEAR(zyx_pitch, theta_242, 0.1) << c.name;
   }
   std::cout << c.name << (mode == bbx::fusion::FusionMode::marg ? " MARG" : " IMU")
-            << ": eq2.41-2.42 (phi, theta) = (" << phi_241 << ", " << theta_242
+            << ": thesis 2.41, thesis 2.42 (phi, theta) = (" << phi_241 << ", " << theta_242
             << ") deg, fused Z-X-Y (" << zxy_roll << ", " << zxy_pitch << "), fused Z-Y-X output ("
             << zyx_roll << ", " << zyx_pitch << "), |diff| max = "
             << std::max({std::abs(zxy_roll - phi_241), std::abs(zxy_pitch - theta_242),

@@ -16,7 +16,7 @@
 #include <bbx/imu/decode.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/sim/dump.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 namespace bbx::imu {
 namespace {

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <bbx/sim/csv.hpp>
-#include <bbx/sim/simulate.hpp>
-#include <bbx/sim/simulation.hpp>
+#include <bbx/sim/offline_run.hpp>
+#include <bbx/sim/device_model.hpp>
 
 #include "test_support.hpp"
 
@@ -59,7 +59,7 @@ TEST(Determinism, OtherSeedChangesNoiseNotTruth) {
 
 TEST(Determinism, OnlineChunkingDoesNotChangeRegisters) {
   const Scenario s = test::bundled("rollover");
-  Simulation fine(s, 5), coarse(s, 5);
+  DeviceModel fine(s, 5), coarse(s, 5);
   const MpuConfig cfg = MpuConfig::from_codes(2, 3, 3, 3, 9);
   const MagConfig mag{0x16, 0x00};
   fine.set_mpu_config(cfg);

@@ -4,7 +4,7 @@
 
 #include <bbx/parse/dump.hpp>
 #include <bbx/sim/dump.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 #include "test_support.hpp"
 

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <bbx/sim/scenario_builders.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 #include <bbx/sim/trajectory.hpp>
 
 #include "test_support.hpp"

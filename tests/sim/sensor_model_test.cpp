@@ -12,8 +12,8 @@
 #include <bbx/imu/scales.hpp>
 #include <bbx/imu/units.hpp>
 #include <bbx/sim/scenario_builders.hpp>
-#include <bbx/sim/simulate.hpp>
-#include <bbx/sim/simulation.hpp>
+#include <bbx/sim/offline_run.hpp>
+#include <bbx/sim/device_model.hpp>
 
 #include "test_support.hpp"
 
@@ -167,7 +167,7 @@ TEST(SensorModel, AsaCorrectionIsExact) {
   ASSERT_FALSE(smp.flags & bbx::imu::flag_mag_not_ready);
   for (int i = 0; i < 3; ++i) {
     const double asa = s.errors.mag.asa[static_cast<std::size_t>(i)];
-    const double factor = (asa - 128.0) * 0.5 / 128.0 + 1.0;  // eq. 2.9, typed independently
+    const double factor = (asa - 128.0) * 0.5 / 128.0 + 1.0;  // thesis 2.9, typed independently
     EXPECT_EQ(smp.mag_raw.xyz[static_cast<std::size_t>(i)],
               static_cast<int>(std::lround(t.mag_in_mag_uT(i) / (0.15 * factor))));
     EXPECT_NEAR(smp.mag_uT(i), t.mag_in_mag_uT(i), 0.5 * 0.15 * factor + 1e-12);
@@ -209,7 +209,7 @@ TEST(SensorModel, HoflSetBeyondMeasurementRangeAnd14BitScale) {
 
 TEST(SensorModel, DrdyDorAndSingleMeasurementTiming) {
   Scenario s = level_static(2.0);
-  Simulation sim(s, 1);
+  DeviceModel sim(s, 1);
   const MagConfig cont{0x16, 0x00};
   sim.set_mag_config(cont);
   sim.advance_to(0.005);
@@ -243,7 +243,7 @@ TEST(SensorModel, DrdyDorAndSingleMeasurementTiming) {
 Eigen::Vector3d self_test_ratio(const DeviceErrors& errors, bool gyro) {
   Scenario s = level_static(3.0);
   s.errors = errors;
-  Simulation sim(s, 3);
+  DeviceModel sim(s, 3);
   MpuConfig cfg = MpuConfig::from_codes(0, 0, 2, 2, 0);  // 2 g, 250 dps, DLPF 2, 1 kHz
   auto mean = [&](double t0) {
     Eigen::Vector3d acc = Eigen::Vector3d::Zero();
@@ -267,7 +267,7 @@ Eigen::Vector3d self_test_ratio(const DeviceErrors& errors, bool gyro) {
   for (int i = 0; i < 3; ++i) {
     const std::uint8_t code = gyro ? errors.factory_codes.gyro[static_cast<std::size_t>(i)]
                                    : errors.factory_codes.accel[static_cast<std::size_t>(i)];
-    const double otp = 2620.0 * std::pow(1.01, code - 1.0);  // eq. 2.8 at FS = 0
+    const double otp = 2620.0 * std::pow(1.01, code - 1.0);  // thesis 2.8 at FS = 0
     ratio(i) = (on(i) - off(i)) / otp;
   }
   return ratio;
@@ -295,7 +295,7 @@ TEST(SensorModel, Ak8963SelfTestFieldHealthyAndFailing) {
     Scenario s = level_static(1.0);
     s.errors = DeviceErrors{};
     s.errors.mag.self_test_field_lsb16 = field;
-    Simulation sim(s, 4);
+    DeviceModel sim(s, 4);
     const MagConfig st{0x18, 0x40};  // 16-bit self-test mode, ASTC SELF
     sim.set_mag_config(st);
     sim.advance_to(0.010);
@@ -317,7 +317,7 @@ TEST(SensorModel, Ak8963SelfTestFieldHealthyAndFailing) {
 
 TEST(SensorModel, RuntimeFullScaleChangeAndRegisterBytes) {
   Scenario s = level_static(2.0);
-  Simulation sim(s, 1);
+  DeviceModel sim(s, 1);
   MpuConfig cfg = MpuConfig::from_codes(0, 0, 3, 3, 9);
   sim.set_mpu_config(cfg);
   sim.advance_to(0.5);
@@ -343,7 +343,7 @@ TEST(SensorModel, StaticGyroMeanIsTheTrueBias) {
   for (const auto& smp : r.samples) mean += smp.gyro_rads;
   mean /= 1000.0;
   const Eigen::Vector3d bias = r.gyro_bias_rads[500];
-  // Thesis eq. 4.1 in counts at 250 dps: 66.583, 66.710, 44.185.
+  // thesis 4.1 in counts at 250 dps: 66.583, 66.710, 44.185.
   const Eigen::Vector3d counts = mean / kDeg * 131.0;
   std::printf("[ bias ] static gyro mean %.2f %.2f %.2f counts (thesis 66.58 66.71 44.19)\n",
               counts.x(), counts.y(), counts.z());

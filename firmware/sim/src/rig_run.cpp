@@ -3,7 +3,7 @@
 #include <bbx/rig/rig_run.hpp>
 #include <bbx/rig/scenario_signals.hpp>
 #include <bbx/sim/scenario_json.hpp>
-#include <bbx/sim/simulation.hpp>
+#include <bbx/sim/device_model.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -38,7 +38,7 @@ RigRun run_rig(const RigParams& p) {
   out.seed = p.seed.value_or(scenario.seed);
   out.scenario_duration_s = scenario.duration_s();
 
-  bbx::sim::Simulation sim(scenario, out.seed);
+  bbx::sim::DeviceModel sim(scenario, out.seed);
   ScenarioSignals signals(sim, p.keep_latch_log);
   BoardConfig cfg;
   cfg.seed = out.seed;

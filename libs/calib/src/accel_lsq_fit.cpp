@@ -1,4 +1,5 @@
-// Accelerometer nonlinear least squares, thesis eq. 2.14-2.17 (Appendix A, leastSquareFun), solved
+// Accelerometer nonlinear least squares, thesis 2.14, thesis 2.15, thesis 2.16, thesis 2.17
+// (Appendix A, leastSquareFun), solved
 // with Ceres Levenberg-Marquardt; optional misalignment model (3 non-orthogonality terms).
 #include <bbx/calib/accel_fit.hpp>
 
@@ -9,7 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <ceres/ceres.h>
 
-#include <bbx/calib/cost_functions.hpp>
+#include "cost_functions.hpp"
 #include <bbx/calib/mag_fit.hpp>
 
 namespace bbx::calib {

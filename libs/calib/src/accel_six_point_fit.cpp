@@ -1,4 +1,4 @@
-// Six-point accelerometer calibration, thesis eq. 2.12-2.13 (and Appendix A,
+// Six-point accelerometer calibration, thesis 2.12, thesis 2.13 (and Appendix A,
 // calib_accel_6_points), plus the pose picking used when the six readings come from a capture.
 #include <bbx/calib/accel_fit.hpp>
 
@@ -26,10 +26,10 @@ std::vector<std::string> AccelFitParams::validate() const {
 
 SixPointTerms six_point_terms(const SixPointReadings& r) {
   SixPointTerms t;
-  // Eq. 2.12
+  // thesis 2.12
   t.offset << (r.x_up.x() + r.x_down.x()) / 2.0, (r.y_up.y() + r.y_down.y()) / 2.0,
       (r.z_up.z() + r.z_down.z()) / 2.0;
-  // Eq. 2.13 (1/m_k)
+  // thesis 2.13 (1/m_k)
   t.half_range << (r.x_up.x() - r.x_down.x()) / 2.0, (r.y_up.y() - r.y_down.y()) / 2.0,
       (r.z_up.z() - r.z_down.z()) / 2.0;
   return t;
@@ -82,7 +82,7 @@ AccelFitResult fit_accel_six_point(const SixPointReadings& readings_mps2,
   const NormError before =
       accel_norm_error(raw, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), params.gravity_mps2);
   const NormError after = accel_norm_error(six, r.offset_mps2, r.matrix, params.gravity_mps2);
-  // Eq. 2.13 assumes each axis exactly vertical: the largest tilt of a reading (offset removed)
+  // thesis 2.13 assumes each axis exactly vertical: the largest tilt of a reading (offset removed)
   // from its nominal axis says how good that assumption was.
   double max_tilt_deg = 0.0;
   for (std::size_t i = 0; i < six.size(); ++i) {

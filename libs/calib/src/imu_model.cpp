@@ -9,6 +9,7 @@ ImuModel::ImuModel(const Calibration& c)
       mag_hard_iron_uT_(c.mag.hard_iron_uT),
       mag_soft_iron_(c.mag.soft_iron) {}
 
+// thesis 2.11 with a full matrix in place of the diagonal scale m_a.
 Eigen::Vector3d ImuModel::accel_mps2(const Eigen::Vector3d& raw_mps2) const {
   return accel_matrix_ * (raw_mps2 - accel_offset_mps2_);
 }
@@ -17,6 +18,7 @@ Eigen::Vector3d ImuModel::gyro_rads(const Eigen::Vector3d& raw_rads) const {
   return raw_rads - gyro_bias_rads_;
 }
 
+// thesis 2.21: W^-1 (y - V), soft_iron = W^-1, hard_iron = V.
 Eigen::Vector3d ImuModel::mag_uT(const Eigen::Vector3d& raw_uT) const {
   return mag_soft_iron_ * (raw_uT - mag_hard_iron_uT_);
 }

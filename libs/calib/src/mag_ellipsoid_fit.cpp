@@ -4,7 +4,9 @@
 #include <bbx/calib/mag_fit.hpp>
 
 #include <cmath>
+#include <deque>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -12,7 +14,7 @@
 #include <Eigen/Eigenvalues>
 #include <ceres/ceres.h>
 
-#include <bbx/calib/cost_functions.hpp>
+#include "cost_functions.hpp"
 
 namespace bbx::calib {
 
@@ -28,6 +30,7 @@ struct UnitFit {
   bool converged = false;
   int iterations = 0;
   double final_cost = 0.0;
+  double rss = 0.0;  // sum of squared radial residuals at the solution (no loss applied)
   double condition_number = std::numeric_limits<double>::infinity();
   double closed_form_condition = std::numeric_limits<double>::infinity();
 };
@@ -74,8 +77,15 @@ std::vector<double> shape_params(EllipsoidShape s, const Eigen::Matrix3d& A) {
   return {};
 }
 
+/// Ceres loss for params.robust_loss on residuals in units of the (unit) radius; nullptr = none.
+ceres::LossFunction* make_loss(const MagFitParams& params) {
+  if (params.robust_loss == "huber") return new ceres::HuberLoss(params.robust_loss_scale);
+  if (params.robust_loss == "cauchy") return new ceres::CauchyLoss(params.robust_loss_scale);
+  return nullptr;
+}
+
 UnitFit fit_unit(std::span<const Eigen::Vector3d> h, const Eigen::Vector3d& mean, double s,
-                 EllipsoidShape shape) {
+                 EllipsoidShape shape, const MagFitParams& fit_params) {
   UnitFit f;
   const int k = quad_terms(shape);
   const int m = k + 3;
@@ -119,16 +129,30 @@ UnitFit fit_unit(std::span<const Eigen::Vector3d> h, const Eigen::Vector3d& mean
   // Refinement of the geometric (radial) residual.
   std::vector<double> params{c.x(), c.y(), c.z()};
   for (double v : shape_params(shape, A0)) params.push_back(v);
-  ceres::Problem::Options popts;
-  ceres::Problem problem(popts);
-  // The radial residual of all N points, given to Ceres in the exactly equivalent compressed
-  // form (cost_functions.hpp) so that the solver does not store an N x m Jacobian.
+  // Two forms of the same radial least squares, one seam (tested against each other and the
+  // plain N-residual block in mag_ellipsoid_test.cpp): with a robust loss, one residual block
+  // per point (cost::EllipsoidPointCost) under the loss; without one, the exactly equivalent
+  // compressed normal-equations form (cost::EllipsoidRadialNormalCost), which keeps the 10k-point
+  // fit within its 5 ms budget (bench/README.md: the per-point form took about twice as long).
   const cost::EllipsoidRadialCost full(h, shape, mean, s);
-  problem.AddResidualBlock(new cost::EllipsoidRadialNormalCost(full), nullptr, params.data());
+  const bool per_point = fit_params.robust_loss != "none";
+  std::deque<cost::EllipsoidPointCost> costs;  // stable addresses, no copies
+  ceres::Problem::Options popts;
+  popts.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  popts.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(popts);
+  const std::unique_ptr<ceres::LossFunction> loss(make_loss(fit_params));
+  cost::EllipsoidRadialNormalCost normal(full);
+  if (per_point) {
+    for (std::size_t i = 0; i < h.size(); ++i) costs.emplace_back(full, i);
+    for (auto& point_cost : costs) problem.AddResidualBlock(&point_cost, loss.get(), params.data());
+  } else {
+    problem.AddResidualBlock(&normal, nullptr, params.data());
+  }
   ceres::Solver::Options opts;
   opts.minimizer_type = ceres::TRUST_REGION;
   opts.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  opts.linear_solver_type = ceres::DENSE_QR;  // (m+1) x m compressed Jacobian
+  opts.linear_solver_type = per_point ? ceres::DENSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
   opts.max_num_iterations = 50;
   opts.function_tolerance = 1e-10;
   opts.parameter_tolerance = 1e-10;
@@ -144,6 +168,10 @@ UnitFit fit_unit(std::span<const Eigen::Vector3d> h, const Eigen::Vector3d& mean
 
   f.centre = Eigen::Vector3d(params[0], params[1], params[2]);
   f.A = cost::shape_matrix(shape, params.data() + 3);
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const double r = full.point(f.centre, f.A, i, nullptr);
+    f.rss += r * r;
+  }
 
   // Conditioning of J'J at the solution (parameters are dimensionless here).
   const Eigen::MatrixXd JtJ = full.normal_matrix(params.data());
@@ -172,7 +200,7 @@ MagFitResult fit_one(std::span<const Eigen::Vector3d> points_uT, EllipsoidShape 
   for (const auto& h : points_uT) ss += (h - mean).squaredNorm();
   const double s = std::sqrt(ss / static_cast<double>(points_uT.size()));
   if (!(s > 0.0)) throw std::invalid_argument("magnetometer data have no spread");
-  const UnitFit f = fit_unit(points_uT, mean, s, shape);
+  const UnitFit f = fit_unit(points_uT, mean, s, shape, params);
   MagFitResult r;
   r.report.method = "ellipsoid";
   r.report.model = shape_name;
@@ -207,7 +235,7 @@ MagFitResult fit_one(std::span<const Eigen::Vector3d> points_uT, EllipsoidShape 
   add_mag_gates(points_uT, params, r);
   const double n = static_cast<double>(points_uT.size());
   const double p = 3.0 + cost::shape_parameter_count(shape);
-  const double rss = std::max(2.0 * f.final_cost, 1e-300);
+  const double rss = std::max(f.rss, 1e-300);
   const double b = n * std::log(rss / n) + p * std::log(n);
   q["bic"] = b;
   if (bic) *bic = b;

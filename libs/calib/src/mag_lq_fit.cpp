@@ -27,10 +27,10 @@ LqTerms lq_terms(std::span<const Eigen::Vector3d> points) {
   t.teta = qr.solve(y);
   const double a = t.teta[0], b = t.teta[1], c = t.teta[2], d = t.teta[3], e = t.teta[4],
                f = t.teta[5];
-  const double xc = -c / 2.0;        // Eq3
-  const double yc = -d / (2.0 * a);  // Eq1, Eq4
-  const double zc = -e / (2.0 * b);  // Eq5, Eq2
-  const double xrq = (xc * xc + a * yc * yc + b * zc * zc) - f;  // Eq6
+  const double xc = -c / 2.0;        // calibracao_lq %Eq3
+  const double yc = -d / (2.0 * a);  // %Eq1, %Eq4
+  const double zc = -e / (2.0 * b);  // %Eq5, %Eq2
+  const double xrq = (xc * xc + a * yc * yc + b * zc * zc) - f;  // %Eq6
   t.centre << xc, yc, zc;
   t.radius_sq << xrq, xrq / a, xrq / b;
   t.published_scale = Eigen::Matrix3d::Zero();

@@ -1,4 +1,5 @@
-// Min/max hard- and soft-iron calibration, thesis eq. 2.22-2.25 (Appendix A,
+// Min/max hard- and soft-iron calibration, thesis 2.22, thesis 2.23, thesis 2.24, thesis 2.25
+// (Appendix A,
 // calibracao_simples), and the gates shared by all 3-D magnetometer fits.
 #include <bbx/calib/mag_fit.hpp>
 
@@ -23,6 +24,12 @@ std::vector<std::string> MagFitParams::validate() const {
   if (!(max_eigen_ratio >= 1.0)) errors.emplace_back("max_eigen_ratio must be >= 1");
   if (!(min_coverage >= 0.0 && min_coverage <= 1.0)) errors.emplace_back("min_coverage not in [0,1]");
   if (min_samples < 10) errors.emplace_back("min_samples must be >= 10");
+  if (robust_loss != "none" && robust_loss != "huber" && robust_loss != "cauchy") {
+    errors.emplace_back("robust_loss must be none, huber or cauchy");
+  }
+  if (!(robust_loss_scale > 0.0 && robust_loss_scale <= 1.0)) {
+    errors.emplace_back("robust_loss_scale not in (0, 1]");
+  }
   return errors;
 }
 
@@ -114,11 +121,11 @@ MagFitResult fit_mag_minmax(const MinMax& e, const MagFitParams& params) {
     throw std::invalid_argument("MagFitParams: " + errors.front());
   }
   MagFitResult r;
-  r.hard_iron_uT = (e.max_uT + e.min_uT) / 2.0;               // eq. 2.22
-  const Eigen::Vector3d delta = (e.max_uT - e.min_uT) / 2.0;  // eq. 2.24
-  const double avg = delta.sum() / 3.0;                        // eq. 2.25
+  r.hard_iron_uT = (e.max_uT + e.min_uT) / 2.0;               // thesis 2.22
+  const Eigen::Vector3d delta = (e.max_uT - e.min_uT) / 2.0;  // thesis 2.24
+  const double avg = delta.sum() / 3.0;                        // thesis 2.25
   r.soft_iron = Eigen::Matrix3d::Zero();
-  for (int k = 0; k < 3; ++k) r.soft_iron(k, k) = avg / delta[k];  // eq. 2.23
+  for (int k = 0; k < 3; ++k) r.soft_iron(k, k) = avg / delta[k];  // thesis 2.23
   r.field_uT = avg;
   r.report.method = "minmax";
   r.report.model = "diag";

@@ -39,7 +39,7 @@ ImuSelfTestResult evaluate_imu_self_test(const ImuSelfTestInput& in,
   bool all = true;
   for (std::size_t i = 0; i < 6; ++i) {
     const bool gyro = i >= 3;
-    r.response_raw[i] = in.on_mean_raw[i] - in.off_mean_raw[i];  // eq. 2.7
+    r.response_raw[i] = in.on_mean_raw[i] - in.off_mean_raw[i];  // thesis 2.7
     r.otp_raw[i] = self_test_otp(in.st_code[i], gyro ? in.gyro_fs_code : in.accel_fs_code);
     const bool crit_a = in.st_code[i] != 0;
     AxisVerdict v = verdict(imu_axes[i], crit_a ? "A" : "B",

@@ -10,7 +10,8 @@ namespace bbx::fusion {
 
 EulerZyxDeg euler_zyx_deg(const Eigen::Quaterniond& q) {
   const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  // Elements of R(nwu_from_f); x-io builds them from quaternConj(q) in transposed form, which is
+  // Elements of R(nwu_from_f) (the quaternion rotation matrix, thesis 2.39); x-io builds them from
+  // quaternConj(q) in transposed form, which is
   // the same matrix.
   const double r11 = 2.0 * w * w - 1.0 + 2.0 * x * x;
   const double r21 = 2.0 * (x * y + w * z);

@@ -8,7 +8,8 @@
 namespace bbx::fusion {
 namespace {
 
-// q (x) [0 w]: the gyro term of Madgwick 2010 eq. 12 (before the factor 1/2).
+// q (x) [0 w]: the gyro term of Madgwick2010 (12) (before the factor 1/2); the Hamilton product
+// of thesis 2.33 with a pure quaternion.
 Eigen::Vector4d product_with_pure(const Eigen::Vector4d& q, const Eigen::Vector3d& w) {
   return {-q[1] * w[0] - q[2] * w[1] - q[3] * w[2], q[0] * w[0] + q[2] * w[2] - q[3] * w[1],
           q[0] * w[1] - q[1] * w[2] + q[3] * w[0], q[0] * w[2] + q[1] * w[1] - q[2] * w[0]};
@@ -18,7 +19,8 @@ Eigen::Vector4d product_with_pure(const Eigen::Vector4d& q, const Eigen::Vector3
 // shortens the update's dependency chain (bench/README.md); differs from 1/sqrt(x) by an ulp.
 inline double inv_sqrt(double x) { return std::sqrt(x) * (1.0 / x); }
 
-// Eq. 42-43: q_dot = 1/2 q (x) w - beta * grad / |grad|, Euler step, renormalise. A zero gradient
+// Madgwick2010 (42), Madgwick2010 (43): q_dot = 1/2 q (x) w - beta * grad / |grad|, Euler
+// step, renormalise. A zero gradient
 // (0/0 in MATLAB) leaves only the gyro term.
 Eigen::Vector4d integrate(const Eigen::Vector4d& q, const Eigen::Vector3d& gyro_rads,
                           const Eigen::Vector4d& grad, const MadgwickCoeffs& c) {
@@ -63,7 +65,8 @@ UpdateOutcome Madgwick::update_imu(const Eigen::Vector3d& gyro_rads, const Eigen
   const Eigen::Vector3d a = accel * (1.0 / a_norm);
   const Eigen::Vector4d q = wxyz(state_.nwu_from_f);
 
-  // Eq. 25-26 with g = [0 0 0 1]: f_g = q* (x) g (x) q - a, and its Jacobian.
+  // Madgwick2010 (25), Madgwick2010 (26) with g = [0 0 0 1]: f_g = q* (x) g (x) q - a, and its
+  // Jacobian.
   const Eigen::Vector3d f{2.0 * (q[1] * q[3] - q[0] * q[2]) - a[0],
                           2.0 * (q[0] * q[1] + q[2] * q[3]) - a[1],
                           2.0 * (0.5 - q[1] * q[1] - q[2] * q[2]) - a[2]};
@@ -71,7 +74,7 @@ UpdateOutcome Madgwick::update_imu(const Eigen::Vector3d& gyro_rads, const Eigen
   j << -2.0 * q[2], 2.0 * q[3], -2.0 * q[0], 2.0 * q[1],  //
       2.0 * q[1], 2.0 * q[0], 2.0 * q[3], 2.0 * q[2],      //
       0.0, -4.0 * q[1], -4.0 * q[2], 0.0;
-  const Eigen::Vector4d grad = j.transpose() * f;  // eq. 20 / 34
+  const Eigen::Vector4d grad = j.transpose() * f;  // Madgwick2010 (20), Madgwick2010 (34)
 
   state_.nwu_from_f = quat(integrate(q, gyro_rads, grad, coeffs_));
   return UpdateOutcome::updated;
@@ -91,7 +94,8 @@ UpdateOutcome Madgwick::update_marg(const Eigen::Vector3d& gyro_rads, const Eige
   const Eigen::Quaterniond& qs = state_.nwu_from_f;
   const double q0 = qs.w(), q1 = qs.x(), q2 = qs.y(), q3 = qs.z();
 
-  // Eq. 45-46: measured field in earth coordinates, h = q (x) [0 m] (x) q*, then the reference
+  // Madgwick2010 (45), Madgwick2010 (46): measured field in earth coordinates,
+  // h = q (x) [0 m] (x) q*, then the reference
   // b = [0 bx 0 bz] with bx = |h_xy| (all horizontal field on nwu x) and bz = h_z.
   const double hx = 2.0 * (mx * (0.5 - q2 * q2 - q3 * q3) + my * (q1 * q2 - q0 * q3) +
                            mz * (q1 * q3 + q0 * q2));
@@ -101,7 +105,8 @@ UpdateOutcome Madgwick::update_marg(const Eigen::Vector3d& gyro_rads, const Eige
                            mz * (0.5 - q1 * q1 - q2 * q2));
   const double bx = std::sqrt(hx * hx + hy * hy);
 
-  // Eq. 25 (gravity) stacked over eq. 29 (field), eq. 33; note the factor 2 on every bx/bz term,
+  // Madgwick2010 (25) (gravity) stacked over Madgwick2010 (29) (field), Madgwick2010 (33); note
+  // the factor 2 on every bx/bz term,
   // which the C version drops.
   const double f1 = 2.0 * (q1 * q3 - q0 * q2) - ax;
   const double f2 = 2.0 * (q0 * q1 + q2 * q3) - ay;
@@ -110,7 +115,8 @@ UpdateOutcome Madgwick::update_marg(const Eigen::Vector3d& gyro_rads, const Eige
   const double f5 = 2.0 * bx * (q1 * q2 - q0 * q3) + 2.0 * bz * (q0 * q1 + q2 * q3) - my;
   const double f6 = 2.0 * bx * (q0 * q2 + q1 * q3) + 2.0 * bz * (0.5 - q1 * q1 - q2 * q2) - mz;
 
-  // Gradient J^T f with the Jacobian of eq. 26 / 30 (eq. 34), one column of J^T per line.
+  // Gradient J^T f (Madgwick2010 (34)) with the Jacobians of Madgwick2010 (26) and
+  // Madgwick2010 (30), one column of J^T per line.
   const Eigen::Vector4d grad{
       -2.0 * q2 * f1 + 2.0 * q1 * f2 - 2.0 * bz * q2 * f4 + (-2.0 * bx * q3 + 2.0 * bz * q1) * f5 +
           2.0 * bx * q2 * f6,

@@ -9,7 +9,7 @@ using bbx::imu::rad_per_deg;
 using bbx::imu::standard_gravity_mps2;
 
 Eigen::Vector3d GyroErrors::default_bias_rads() {
-  // Thesis eq. 4.1: mean of 1000 static samples at +-250 dps (131 LSB/dps).
+  // thesis 4.1: mean of 1000 static samples at +-250 dps (131 LSB/dps).
   return Eigen::Vector3d(66.583, 66.710, 44.185) / *bbx::imu::gyro_lsb_per_dps(0) * rad_per_deg;
 }
 
@@ -22,7 +22,7 @@ Eigen::Matrix3d GyroErrors::default_scale_misalignment() {
 }
 
 Eigen::Vector3d AccelErrors::default_offset_mps2() {
-  // Thesis eq. 4.3 (least squares), counts at +-2 g (16384 LSB/g).
+  // thesis 4.3 (least squares), counts at +-2 g (16384 LSB/g).
   return Eigen::Vector3d(178.883319, 313.812427, 2184.195236) / *bbx::imu::accel_lsb_per_g(0) *
          standard_gravity_mps2;
 }
@@ -36,12 +36,12 @@ Eigen::Matrix3d AccelErrors::default_scale_misalignment() {
 }
 
 Eigen::Vector3d MagErrors::default_hard_iron_uT() {
-  // Thesis eq. 4.4, counts of 0.15 uT (16-bit output).
+  // thesis 4.4, counts of 0.15 uT (16-bit output).
   return Eigen::Vector3d(97.1367187, 114.296875, -255.820312) * *bbx::imu::mag_uT_per_lsb(16);
 }
 
 Eigen::Matrix3d MagErrors::default_soft_iron() {
-  // W = inverse of the thesis's diagonal correction (eq. 4.4), plus symmetric cross terms.
+  // W = inverse of the thesis's diagonal correction (thesis 4.4), plus symmetric cross terms.
   Eigen::Matrix3d w;
   w << 1.0 / 1.0421361643, 0.020, -0.015,
        0.020, 1.0 / 0.9165464165, 0.010,

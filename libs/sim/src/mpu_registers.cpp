@@ -29,7 +29,7 @@ std::array<std::uint8_t, 14> MpuOutput::registers() const {
 }
 
 double self_test_otp_lsb(std::uint8_t code, int fs_code) {
-  // Thesis eq. 2.8 / InvenSense self-test application note: code 0 means "no factory value".
+  // thesis 2.8 / InvenSense self-test application note: code 0 means "no factory value".
   if (code == 0) return 0.0;
   return 2620.0 / static_cast<double>(1 << fs_code) * std::pow(1.01, static_cast<double>(code) - 1.0);
 }

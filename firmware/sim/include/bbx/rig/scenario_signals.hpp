@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// SensorSignals answered by libs/sim's online Simulation (docs/scenarios.md (a)): the virtual
+// SensorSignals answered by libs/sim's online DeviceModel (docs/scenarios.md (a)): the virtual
 // chips keep the register protocol and timing, the simulation supplies the physics.
 #include <bbx/rig/signals.hpp>
-#include <bbx/sim/simulation.hpp>
+#include <bbx/sim/device_model.hpp>
 
 #include <cstdint>
 #include <vector>
@@ -25,7 +25,7 @@ struct LatchedMag {
 
 class ScenarioSignals final : public SensorSignals {
  public:
-  explicit ScenarioSignals(bbx::sim::Simulation& sim, bool keep_log = false)
+  explicit ScenarioSignals(bbx::sim::DeviceModel& sim, bool keep_log = false)
       : sim_(sim), keep_log_(keep_log) {}
 
   void mpu_config_written(double t_s, const MpuConfig& cfg) override;
@@ -42,7 +42,7 @@ class ScenarioSignals final : public SensorSignals {
 
  private:
   void advance(double t_s);
-  bbx::sim::Simulation& sim_;
+  bbx::sim::DeviceModel& sim_;
   bool keep_log_;
   std::vector<LatchedMpu> mpu_log_;
   std::vector<LatchedMag> mag_log_;

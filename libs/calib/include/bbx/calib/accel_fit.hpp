@@ -1,6 +1,7 @@
 #pragma once
-// Accelerometer calibration (thesis 2.2.2): six-point (eq. 2.12-2.13) and nonlinear least
-// squares on static poses (eq. 2.14-2.17, Levenberg-Marquardt with Ceres), with an extended model
+// Accelerometer calibration (thesis 2.2.2): six-point (thesis 2.12, thesis 2.13) and nonlinear
+// least squares on static poses (thesis 2.14, thesis 2.15, thesis 2.16, thesis 2.17,
+// Levenberg-Marquardt with Ceres), with an extended model
 // that adds three non-orthogonality terms (as in imu_tk). Correction model (all SI):
 //   corrected_mps2 = matrix * (raw_mps2 - offset_mps2)
 // where matrix is diag(scale) for the axis-aligned model and upper triangular for the
@@ -20,7 +21,7 @@
 
 namespace bbx::calib {
 
-/// The six readings L1..L6 of eq. 2.12-2.13, in any one unit (counts or m/s^2).
+/// The six readings L1..L6 of thesis 2.12, thesis 2.13, in any one unit (counts or m/s^2).
 struct SixPointReadings {
   Eigen::Vector3d x_up = Eigen::Vector3d::Zero();    ///< L1
   Eigen::Vector3d x_down = Eigen::Vector3d::Zero();  ///< L2
@@ -33,7 +34,8 @@ struct SixPointReadings {
   bool cross_axes_known = true;
 };
 
-/// Eq. 2.12: offset_k = (up_k + down_k)/2; eq. 2.13: 1/m_k = half_range_k = (up_k - down_k)/2,
+/// thesis 2.12: offset_k = (up_k + down_k)/2;
+/// thesis 2.13: 1/m_k = half_range_k = (up_k - down_k)/2,
 /// in the unit of the readings (half_range is "one g" in that unit).
 struct SixPointTerms {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
@@ -45,7 +47,7 @@ struct AccelFitParams {
   /// Magnitude the corrected static readings are fitted to. Standard gravity by default (the
   /// thesis fits |a| = 1 g); pass local gravity to calibrate against the local field.
   double gravity_mps2 = imu::standard_gravity_mps2;
-  /// Model for fit_accel_lsq: "axis" (6 parameters, eq. 2.16), "misalignment" (9), or "auto"
+  /// Model for fit_accel_lsq: "axis" (6 parameters, thesis 2.16), "misalignment" (9), or "auto"
   /// (misalignment when at least auto_misalignment_min_poses distinct poses exist).
   std::string model = "auto";
   std::size_t min_poses_axis = 6;
@@ -69,8 +71,8 @@ struct AccelFitResult {
   FitReport report;
 };
 
-/// Six-point calibration from readings in m/s^2 (datasheet scale), eq. 2.12-2.13:
-/// offset = eq. 2.12, matrix = diag(gravity / half_range).
+/// Six-point calibration from readings in m/s^2 (datasheet scale), thesis 2.12, thesis 2.13:
+/// offset = thesis 2.12, matrix = diag(gravity / half_range).
 [[nodiscard]] AccelFitResult fit_accel_six_point(const SixPointReadings& readings_mps2,
                                                  const AccelFitParams& params = {});
 
@@ -83,7 +85,8 @@ struct AccelFitResult {
 [[nodiscard]] std::size_t count_distinct_poses(std::span<const Eigen::Vector3d> poses_mps2,
                                                double min_angle_deg);
 
-/// Nonlinear least squares over static readings (pose means or samples), eq. 2.14-2.17.
+/// Nonlinear least squares over static readings (pose means or samples), thesis 2.14, thesis 2.15,
+/// thesis 2.16, thesis 2.17.
 /// Started from the axis-aligned linear quadric fit (not the source's [0 0 0 1 1 1]).
 [[nodiscard]] AccelFitResult fit_accel_lsq(std::span<const Eigen::Vector3d> static_mps2,
                                            const AccelFitParams& params = {});

@@ -1,5 +1,5 @@
 #pragma once
-// Gyroscope bias (thesis eq. 2.10): the mean of a static capture, with a check that the capture
+// Gyroscope bias (thesis 2.10): the mean of a static capture, with a check that the capture
 // really was static, or the mean over the static intervals found in a longer capture.
 #include <cstddef>
 #include <span>
@@ -32,7 +32,7 @@ struct GyroBiasResult {
   FitReport report;
 };
 
-/// Bias = mean of the whole capture, which is supposed to be static (eq. 2.10). accel_mps2 is
+/// Bias = mean of the whole capture, which is supposed to be static (thesis 2.10). accel_mps2 is
 /// used only to detect motion and may be empty (then only the gyro signal is checked).
 /// Throws std::invalid_argument on invalid params or mismatched lengths.
 [[nodiscard]] GyroBiasResult fit_gyro_bias(std::span<const Eigen::Vector3d> gyro_rads,

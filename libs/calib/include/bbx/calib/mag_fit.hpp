@@ -2,7 +2,8 @@
 // Magnetometer hard/soft-iron calibration (thesis 2.2.3, Appendix A). Correction model (uT,
 // AK8963 frame, ASA already applied by the parser):
 //   corrected_uT = soft_iron * (raw_uT - hard_iron_uT),  |corrected_uT| ~= field_uT
-// Methods: min/max (eq. 2.22-2.25), the axis-aligned least squares of Appendix A
+// Methods: min/max (thesis 2.22, thesis 2.23, thesis 2.24, thesis 2.25), the axis-aligned least
+// squares of Appendix A
 // (`calibracao_lq`, with its scale step fixed), an ellipsoid fit equivalent to MATLAB magcal's
 // 'eye'/'diag'/'sym' models (closed-form algebraic fit refined with Ceres) with an 'auto' choice,
 // and a 2-D horizontal fit for car-like data (rotation about the vertical only).
@@ -32,6 +33,12 @@ struct MagFitParams {
   double max_residual_percent = 5.0; ///< RMS of |corrected| - field, % of field
   double max_condition_number = 1.0e4;  ///< of J^T J at the solution (normalised units)
   std::size_t min_samples = 100;
+  /// Loss on each point's radial residual in the ellipsoid refinement: "none" (least squares),
+  /// "huber" or "cauchy" (Ceres HuberLoss / CauchyLoss). robust_loss_scale is where the loss
+  /// starts to down-weight, as a fraction of the fitted field (0.05: residuals beyond 5 % of the
+  /// field count less, so a few disturbed samples cannot pull the fit); range (0, 1].
+  std::string robust_loss = "none";
+  double robust_loss_scale = 0.05;
   // 2-D horizontal fit
   double min_heading_coverage = 0.8;    ///< fraction of 36 ten-degree heading sectors hit
   double min_horizontal_field_uT = 5.0;
@@ -51,7 +58,8 @@ struct MinMax {
 };
 [[nodiscard]] MinMax compute_min_max(std::span<const Eigen::Vector3d> points_uT);
 
-/// Eq. 2.22-2.25 from the six extremes alone (e.g. the `#[f f]#` record): V = (max+min)/2,
+/// thesis 2.22, thesis 2.23, thesis 2.24, thesis 2.25 from the six extremes alone (e.g. the
+/// `#[f f]#` record): V = (max+min)/2,
 /// delta = (max-min)/2, W^-1 = diag(mean(delta)/delta), field = mean(delta). Only the gates that
 /// need no samples are evaluated (plausibility).
 [[nodiscard]] MagFitResult fit_mag_minmax(const MinMax& extremes, const MagFitParams& params = {});
@@ -74,7 +82,8 @@ struct LqTerms {
 
 /// Appendix A fit with the scale step fixed: r_k = sqrt(rq_k), scale_k = mean(r) / r_k
 /// (the published 1/r_k^2 does not map the ellipsoid onto a sphere; see
-/// docs/calibration-file.md), field = mean(r), consistent with eq. 2.23-2.25.
+/// docs/calibration-file.md), field = mean(r), consistent with thesis 2.23,
+/// thesis 2.24, thesis 2.25.
 [[nodiscard]] MagFitResult fit_mag_lq(std::span<const Eigen::Vector3d> points_uT,
                                       const MagFitParams& params = {});
 

@@ -10,8 +10,8 @@ namespace bbx::calib {
 
 /// Inputs as the firmware records them (`#[f f]#`, CF_ST_* fields), axis order ax ay az gx gy gz.
 struct ImuSelfTestInput {
-  std::array<double, 6> off_mean_raw{};  ///< OS: mean of 200 samples, self-test off (eq. 2.5)
-  std::array<double, 6> on_mean_raw{};   ///< ST_OS: mean of 200 samples, self-test on (eq. 2.6)
+  std::array<double, 6> off_mean_raw{};  ///< OS: mean of 200 samples, self-test off (thesis 2.5)
+  std::array<double, 6> on_mean_raw{};   ///< ST_OS: mean of 200 samples, self-test on (thesis 2.6)
   std::array<std::uint8_t, 6> st_code{}; ///< SELF_TEST_X/Y/Z_ACCEL, SELF_TEST_X/Y/Z_GYRO
   int accel_fs_code = 0;                 ///< scale during the test (the procedure uses +-2 g)
   int gyro_fs_code = 0;                  ///< the procedure uses +-250 dps
@@ -43,20 +43,20 @@ struct AxisVerdict {
 };
 
 struct ImuSelfTestResult {
-  std::array<double, 6> response_raw{};  ///< ST_RESP = ST_OS - OS (eq. 2.7)
-  std::array<double, 6> otp_raw{};       ///< ST_OTP (eq. 2.8), 0 when ST_CODE = 0
+  std::array<double, 6> response_raw{};  ///< ST_RESP = ST_OS - OS (thesis 2.7)
+  std::array<double, 6> otp_raw{};       ///< ST_OTP (thesis 2.8), 0 when ST_CODE = 0
   std::vector<AxisVerdict> verdicts;     ///< A or B per axis, then C per axis
   bool passed = false;
 };
 
-/// ST_OTP = 2620 / 2^FS * 1.01^(ST_CODE - 1) (eq. 2.8), in LSB at scale FS.
+/// ST_OTP = 2620 / 2^FS * 1.01^(ST_CODE - 1) (thesis 2.8), in LSB at scale FS.
 [[nodiscard]] double self_test_otp(std::uint8_t st_code, int fs_code);
 
 [[nodiscard]] ImuSelfTestResult evaluate_imu_self_test(const ImuSelfTestInput& in,
                                                        const ImuSelfTestParams& params = {});
 
 struct MagSelfTestInput {
-  std::array<double, 3> h_adj_raw{};  ///< self-test reading with ASA applied (eq. 2.9), counts
+  std::array<double, 3> h_adj_raw{};  ///< self-test reading with ASA applied (thesis 2.9), counts
   int output_bits = 16;               ///< CNTL1 BIT: 16 or 14
 };
 

@@ -2,10 +2,10 @@
 // Euler angles exactly as the thesis reports them (Appendix A): quatern2euler(quaternConj(q)) of
 // the x-io MATLAB quaternion library, in degrees. That is the aerospace Z-Y-X sequence of the
 // rotation matrix R of q = nwu_from_f (docs/conventions.md "Euler angles"):
-//   nwu_from_f = Rz(yaw) * Ry(pitch) * Rx(roll)   (thesis eq. 2.26 matrices)
+//   nwu_from_f = Rz(yaw) * Ry(pitch) * Rx(roll)   (thesis 2.26 matrices)
 //   roll  = atan2(R32, R33), pitch = -atan(R31 / sqrt(1 - R31^2)), yaw = atan2(R21, R11).
-// Ranges: roll, yaw in [-180, 180]; pitch in [-90, 90]. At pitch +-90 deg (gimbal lock, thesis
-// eq. 2.28) roll and yaw are not unique: use the quaternion.
+// Ranges: roll, yaw in [-180, 180]; pitch in [-90, 90]. At pitch +-90 deg (gimbal lock,
+// thesis 2.28) roll and yaw are not unique: use the quaternion.
 #include <Eigen/Geometry>
 
 namespace bbx::fusion {

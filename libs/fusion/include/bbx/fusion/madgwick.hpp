@@ -2,7 +2,8 @@
 // Madgwick's gradient-descent orientation filter, IMU (accel + gyro) and MARG (accel + gyro +
 // magnetometer) variants, exactly as the x-io MATLAB class MadgwickAHRS used by the thesis
 // (Appendix A; Madgwick 2010, "An efficient orientation filter for inertial and
-// inertial/magnetic sensor arrays", eqs. 12, 25-26, 29-30, 33-34, 42-46), in double precision.
+// inertial/magnetic sensor arrays"; cited as Madgwick2010 (N): equations 12, 25, 26, 29, 30, 33,
+// 34 and 42 to 46), in double precision.
 // Deliberately NOT reproduced from the widely copied C version: the magnetometer reference
 // terms missing their factor 2, and the type-punned fast inverse square root.
 //

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <ostream>
 
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 namespace bbx::sim {
 

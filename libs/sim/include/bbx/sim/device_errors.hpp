@@ -6,8 +6,9 @@
 // Sensor models (all vectors in the sensor's own frame, docs/conventions.md):
 //   gyro  : w_meas  = gyro.scale_misalignment  * w_true + gyro.bias_rads (+ random walk)  + noise
 //   accel : f_meas  = accel.scale_misalignment * f_true + accel.offset_mps2 (+ random walk) + noise
-//   mag   : h_meas  = mag.soft_iron * h_true_mag + mag.hard_iron_uT + noise      (thesis eq. 2.20)
-//           raw     = round(h_meas / (uT_per_lsb * asa_factor(asa)))  so that eq. 2.9 recovers h_meas
+//   mag   : h_meas  = mag.soft_iron * h_true_mag + mag.hard_iron_uT + noise      (thesis 2.20)
+//           raw     = round(h_meas / (uT_per_lsb * asa_factor(asa)))
+//                     (so that thesis 2.9 recovers h_meas)
 #include <array>
 #include <cstdint>
 
@@ -18,7 +19,7 @@
 namespace bbx::sim {
 
 struct GyroErrors {
-  /// Constant bias. Default: thesis eq. 4.1, (66.583, 66.710, 44.185) counts at +-250 dps / 131.
+  /// Constant bias. Default: thesis 4.1, (66.583, 66.710, 44.185) counts at +-250 dps / 131.
   Eigen::Vector3d bias_rads = default_bias_rads();
   /// Scale factor and cross-axis matrix (identity = perfect). Default: small values inside the
   /// datasheet's +-3 % sensitivity tolerance and +-2 % cross-axis sensitivity.
@@ -37,7 +38,7 @@ struct GyroErrors {
 };
 
 struct AccelErrors {
-  /// Constant offset. Default: thesis eq. 4.3 (least squares), (178.88, 313.81, 2184.20) counts at
+  /// Constant offset. Default: thesis 4.3 (least squares), (178.88, 313.81, 2184.20) counts at
   /// +-2 g (1/16384 g per count) times 9.80665 m/s^2.
   Eigen::Vector3d offset_mps2 = default_offset_mps2();
   /// Scale factor and cross-axis matrix. Default: small values inside the datasheet tolerances
@@ -58,11 +59,11 @@ struct AccelErrors {
 };
 
 struct MagErrors {
-  /// Hard iron V in the AK8963 frame. Default: thesis eq. 4.4, (97.137, 114.297, -255.820)
+  /// Hard iron V in the AK8963 frame. Default: thesis 4.4, (97.137, 114.297, -255.820)
   /// counts x 0.15 uT.
   Eigen::Vector3d hard_iron_uT = default_hard_iron_uT();
   /// Soft iron W (full 3x3) in the AK8963 frame. Default: the inverse of the thesis's correction
-  /// diag(1.0421, 0.9165, 1.0533) (eq. 4.4) plus small symmetric off-diagonal terms.
+  /// diag(1.0421, 0.9165, 1.0533) (thesis 4.4) plus small symmetric off-diagonal terms.
   Eigen::Matrix3d soft_iron = default_soft_iron();
   /// Fuse-ROM sensitivity adjustment bytes ASAX/Y/Z (thesis self-test printout: 179 180 167).
   std::array<std::uint8_t, 3> asa{179, 180, 167};
@@ -80,7 +81,7 @@ struct DeviceErrors {
   GyroErrors gyro;
   AccelErrors accel;
   MagErrors mag;
-  /// Factory self-test codes (OTP). Default: codes whose eq. 2.8 response stays inside +-2 g /
+  /// Factory self-test codes (OTP). Default: codes whose thesis 2.8 response stays inside +-2 g /
   /// +-250 dps with gravity and bias added.
   MpuFactoryCodes factory_codes{{0xA8, 0xAC, 0xB0}, {0x66, 0x68, 0x70}};
   /// Die temperature: start value and first-order warm-up (T = T0 + dT (1 - exp(-t/tau))).

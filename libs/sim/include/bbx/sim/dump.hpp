@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 namespace bbx::sim {
 

@@ -46,13 +46,13 @@ struct MpuOutput {
 };
 
 /// Factory (OTP) self-test codes: registers 0x00-0x02 (SELF_TEST_X/Y/Z_GYRO) and 0x0D-0x0F
-/// (SELF_TEST_X/Y/Z_ACCEL). Factory response ST_OTP = 2620 / 2^FS * 1.01^(code - 1) (thesis eq. 2.8).
+/// (SELF_TEST_X/Y/Z_ACCEL). Factory response ST_OTP = 2620 / 2^FS * 1.01^(code - 1) (thesis 2.8).
 struct MpuFactoryCodes {
   std::array<std::uint8_t, 3> gyro{};
   std::array<std::uint8_t, 3> accel{};
 };
 
-/// Factory self-test response of one code in LSB at full-scale code fs (eq. 2.8); 0 for code 0.
+/// Factory self-test response of one code in LSB at full-scale code fs (thesis 2.8); 0 for code 0.
 [[nodiscard]] double self_test_otp_lsb(std::uint8_t code, int fs_code);
 
 /// Temperature sensor transfer (register map, TEMP_OUT: sensitivity 333.87 LSB/degC, 21 degC at 0).

@@ -6,7 +6,9 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -16,6 +18,22 @@
 #include <bbx/sim/earth.hpp>
 
 namespace bbx::sim {
+
+/// An invalid scenario: thrown by the scenario reader (scenario_json.hpp) with the JSON path of the
+/// field, and by Trajectory (trajectory.hpp) when Scenario::validate() fails or a segment chain is
+/// impossible, with the segment as the path.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string source, std::string path, std::string what)
+      : std::runtime_error(source + ": " + path + ": " + what),
+        source_(std::move(source)), path_(std::move(path)) {}
+  [[nodiscard]] const std::string& source() const { return source_; }  ///< file name or "<string>"
+  [[nodiscard]] const std::string& path() const { return path_; }      ///< JSON pointer of the field
+
+ private:
+  std::string source_;
+  std::string path_;
+};
 
 /// Which MPU axis points up in a "face" pose (six-point procedure, thesis 2.2.2).
 enum class Face { x_up, x_down, y_up, y_down, z_up, z_down };

@@ -12,7 +12,7 @@ namespace bbx::sim {
 
 class Trajectory {
  public:
-  /// Builds the segment chain. Throws ScenarioError (scenario_json.hpp) if validate() fails.
+  /// Builds the segment chain. Throws ScenarioError (scenario.hpp) if validate() fails.
   explicit Trajectory(const Scenario& scenario);
   ~Trajectory();
   Trajectory(Trajectory&&) noexcept;

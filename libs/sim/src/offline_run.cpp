@@ -1,15 +1,15 @@
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 #include <cmath>
 
 #include <bbx/imu/decode.hpp>
-#include <bbx/sim/simulation.hpp>
+#include <bbx/sim/device_model.hpp>
 #include <bbx/sim/trajectory.hpp>
 
 namespace bbx::sim {
 
 SimResult simulate(const Scenario& scenario, std::uint64_t seed) {
-  Simulation sim(scenario, seed);
+  DeviceModel sim(scenario, seed);
   SimResult r;
   const SensorConfig& c = scenario.sensor;
   r.mpu_config = MpuConfig::from_codes(c.accel_fs_code, c.gyro_fs_code, c.dlpf_code,

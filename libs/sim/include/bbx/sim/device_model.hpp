@@ -3,7 +3,7 @@
 // clock from t = 0, independently of the configuration the firmware reads with; the firmware's
 // register writes change what is quantised and output from the time they are made.
 //
-//   bbx::sim::Simulation sim(scenario, seed);
+//   bbx::sim::DeviceModel sim(scenario, seed);
 //   sim.advance_to(t_s);                       // never backwards
 //   bbx::sim::MpuOutput m = sim.mpu_sample(cfg);  // registers at the last tick <= t_s
 //   bbx::sim::MagOutput h = sim.mag_sample(mag_cfg);
@@ -25,15 +25,15 @@ namespace bbx::sim {
 
 class Trajectory;
 
-class Simulation {
+class DeviceModel {
  public:
   /// seed drives every noise/random-walk stream (and GPS noise); the motion is the scenario's.
-  Simulation(const Scenario& scenario, std::uint64_t seed);
-  ~Simulation();
-  Simulation(Simulation&&) noexcept;
-  Simulation& operator=(Simulation&&) noexcept;
-  Simulation(const Simulation&) = delete;
-  Simulation& operator=(const Simulation&) = delete;
+  DeviceModel(const Scenario& scenario, std::uint64_t seed);
+  ~DeviceModel();
+  DeviceModel(DeviceModel&&) noexcept;
+  DeviceModel& operator=(DeviceModel&&) noexcept;
+  DeviceModel(const DeviceModel&) = delete;
+  DeviceModel& operator=(const DeviceModel&) = delete;
 
   /// Runs the internal 1 kHz models up to and including the last internal sample <= t_s (the
   /// first call, e.g. advance_to(0), runs sample 0; before it mpu_sample() returns zeros).

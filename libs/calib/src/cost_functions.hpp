@@ -1,6 +1,7 @@
 #pragma once
 // Ceres cost functions of the calibration fits. Each one mirrors the equation above it.
-// Internal to libs/calib (included by the *_fit.cpp files and tests; not by users).
+// Internal to libs/calib: it needs Ceres, a PRIVATE dependency, so it is not a public header (the
+// *_fit.cpp files and the calib tests include it from libs/calib/src).
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -12,7 +13,7 @@
 
 namespace bbx::calib::cost {
 
-/// Thesis eq. 2.16 in SI form, one static reading a (m/s^2):
+/// thesis 2.16 in SI form, one static reading a (m/s^2):
 ///   e = sum_k ((a_k - offset_k) * scale_k / g)^2 - 1
 /// (the thesis writes (a_k - delta_k) / (1/m_k); scale_k here is dimensionless, m_k * g).
 struct AccelAxisNormCost {
@@ -85,8 +86,8 @@ enum class EllipsoidShape { eye, diag, sym };
   return A;
 }
 
-/// Radial residual of all points on a unit sphere after correction (magcal model, thesis
-/// eq. 2.21 with W^-1 = A symmetric), on centred and scaled points x_i = (h_i - mean) / scale:
+/// Radial residual of all points on a unit sphere after correction (magcal model,
+/// thesis 2.21 with W^-1 = A symmetric), on centred and scaled points x_i = (h_i - mean) / scale:
 ///   r_i = |A (x_i - c)| - 1
 /// One residual block for all N points, with analytic Jacobians, so the dense solver sees one
 /// N x (3+k) block (fast for 10k points). Parameter block: {c_x, c_y, c_z, theta...}.
@@ -174,6 +175,32 @@ class EllipsoidRadialCost final : public ceres::CostFunction {
   EllipsoidShape shape_;
   Eigen::Vector3d mean_;
   double inv_scale_;
+};
+
+/// One point's radial residual r_i = |A (x_i - c)| - 1 as its own residual block, the
+/// Ceres-idiomatic shape: the problem is then sum_i rho(r_i^2) for any ceres::LossFunction rho
+/// (a robust loss down-weights outliers, which the compressed form below cannot express).
+/// Analytic Jacobian (EllipsoidRadialCost::point). `all` must outlive the cost function.
+class EllipsoidPointCost final : public ceres::CostFunction {
+ public:
+  EllipsoidPointCost(const EllipsoidRadialCost& all, std::size_t i) : all_(all), i_(i) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->push_back(all.parameter_count());
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* p = parameters[0];
+    const Eigen::Vector3d c(p[0], p[1], p[2]);
+    const Eigen::Matrix3d A = shape_matrix(all_.shape(), p + 3);
+    const bool want_j = jacobians != nullptr && jacobians[0] != nullptr;
+    residuals[0] = all_.point(c, A, i_, want_j ? jacobians[0] : nullptr);
+    return std::isfinite(residuals[0]);
+  }
+
+ private:
+  const EllipsoidRadialCost& all_;
+  std::size_t i_;
 };
 
 /// The same least-squares problem as EllipsoidRadialCost, handed to Ceres in compressed form.

@@ -1,4 +1,4 @@
-#include <bbx/sim/simulation.hpp>
+#include <bbx/sim/device_model.hpp>
 
 #include <algorithm>
 #include <array>
@@ -56,7 +56,7 @@ struct FilterBank {
 
 }  // namespace
 
-struct Simulation::Impl {
+struct DeviceModel::Impl {
   Scenario scenario;
   std::uint64_t seed;
   Trajectory trajectory;
@@ -127,7 +127,7 @@ struct Simulation::Impl {
       w(i) += sg * gyro_noise.normal();
       f(i) += sa * accel_noise.normal();
       const auto axis = static_cast<std::size_t>(i);
-      // Self-test actuation (eq. 2.8 response at FS 0, converted with the FS 0 scale).
+      // Self-test actuation (thesis 2.8 response at FS 0, converted with the FS 0 scale).
       if (cfg.gyro_self_test(static_cast<int>(i))) {
         w(i) += self_test_otp_lsb(errors.factory_codes.gyro[axis], 0) /
                 *bbx::imu::gyro_lsb_per_dps(0) * kDeg * errors.gyro.self_test_gain(i);
@@ -224,6 +224,7 @@ struct Simulation::Impl {
       // Internal source, uT (ambient excluded; consistent with the thesis printout hx=+3, hy=-1).
       h = errors.mag.self_test_field_lsb16 * *bbx::imu::mag_uT_per_lsb(16);
     } else {
+      // thesis 2.20: y = W (R B) + V, with W = soft_iron and V = hard_iron_uT.
       h = errors.mag.soft_iron * trajectory.at(t_m).mag_in_mag_uT + errors.mag.hard_iron_uT;
     }
     for (Eigen::Index i = 0; i < 3; ++i) {
@@ -247,16 +248,16 @@ struct Simulation::Impl {
   }
 };
 
-Simulation::Simulation(const Scenario& scenario, std::uint64_t seed)
+DeviceModel::DeviceModel(const Scenario& scenario, std::uint64_t seed)
     : impl_(std::make_unique<Impl>(scenario, seed)) {}  // internal sample 0 runs at advance_to(0)
-Simulation::~Simulation() = default;
-Simulation::Simulation(Simulation&&) noexcept = default;
-Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+DeviceModel::~DeviceModel() = default;
+DeviceModel::DeviceModel(DeviceModel&&) noexcept = default;
+DeviceModel& DeviceModel::operator=(DeviceModel&&) noexcept = default;
 
-void Simulation::advance_to(double t_s) {
+void DeviceModel::advance_to(double t_s) {
   Impl& m = *impl_;
   if (t_s < m.now_s || t_s < 0.0) {
-    throw std::invalid_argument("Simulation::advance_to: time went backwards (or negative)");
+    throw std::invalid_argument("DeviceModel::advance_to: time went backwards (or negative)");
   }
   while (static_cast<double>(m.next_k) * kDt <= t_s + 1e-9) {
     m.step(m.next_k);
@@ -266,28 +267,28 @@ void Simulation::advance_to(double t_s) {
   m.update_mag();
 }
 
-double Simulation::time_s() const { return impl_->now_s; }
-double Simulation::duration_s() const { return impl_->trajectory.duration_s(); }
+double DeviceModel::time_s() const { return impl_->now_s; }
+double DeviceModel::duration_s() const { return impl_->trajectory.duration_s(); }
 
-void Simulation::set_mpu_config(const MpuConfig& config) { impl_->cfg = config; }
+void DeviceModel::set_mpu_config(const MpuConfig& config) { impl_->cfg = config; }
 
-MpuOutput Simulation::mpu_sample(const MpuConfig& config) {
+MpuOutput DeviceModel::mpu_sample(const MpuConfig& config) {
   set_mpu_config(config);
   return impl_->latched;
 }
 
-double Simulation::next_mpu_tick_s(const MpuConfig& config) const {
+double DeviceModel::next_mpu_tick_s(const MpuConfig& config) const {
   const auto div = static_cast<std::int64_t>(config.tick_divider());
   const auto k_now = static_cast<std::int64_t>(std::floor(impl_->now_s * internal_rate_hz + 1e-9));
   return static_cast<double>((k_now / div + 1) * div) * kDt;
 }
 
-void Simulation::set_mag_config(const MagConfig& config) {
+void DeviceModel::set_mag_config(const MagConfig& config) {
   impl_->update_mag();
   impl_->set_mag(config);
 }
 
-void Simulation::preset_mag_config(const MagConfig& config) {
+void DeviceModel::preset_mag_config(const MagConfig& config) {
   set_mag_config(config);
   const int mode = config.mode();
   double period = 0.0;
@@ -297,7 +298,7 @@ void Simulation::preset_mag_config(const MagConfig& config) {
   impl_->update_mag();
 }
 
-MagOutput Simulation::mag_sample(const MagConfig& config) {
+MagOutput DeviceModel::mag_sample(const MagConfig& config) {
   if (!(config == impl_->last_passed)) set_mag_config(config);
   impl_->update_mag();
   MagOutput o = impl_->mag_last;
@@ -308,17 +309,17 @@ MagOutput Simulation::mag_sample(const MagConfig& config) {
   return o;
 }
 
-void Simulation::mag_data_read() { impl_->unread = 0; }
+void DeviceModel::mag_data_read() { impl_->unread = 0; }
 
-const MpuFactoryCodes& Simulation::factory_codes() const { return impl_->errors.factory_codes; }
-std::array<std::uint8_t, 3> Simulation::asa() const { return impl_->errors.mag.asa; }
-TruthState Simulation::truth() const { return impl_->trajectory.at(impl_->now_s); }
-const Trajectory& Simulation::trajectory() const { return impl_->trajectory; }
-const std::vector<NmeaSentence>& Simulation::nmea() const { return impl_->nmea; }
-const std::vector<ScenarioEvent>& Simulation::events() const { return impl_->scenario.events; }
-const DeviceErrors& Simulation::errors() const { return impl_->errors; }
-Eigen::Vector3d Simulation::gyro_bias_now_rads() const { return impl_->gyro_bias(impl_->now_s); }
-Eigen::Vector3d Simulation::accel_offset_now_mps2() const { return impl_->accel_offset(impl_->now_s); }
-double Simulation::temperature_degC() const { return impl_->temperature(impl_->now_s); }
+const MpuFactoryCodes& DeviceModel::factory_codes() const { return impl_->errors.factory_codes; }
+std::array<std::uint8_t, 3> DeviceModel::asa() const { return impl_->errors.mag.asa; }
+TruthState DeviceModel::truth() const { return impl_->trajectory.at(impl_->now_s); }
+const Trajectory& DeviceModel::trajectory() const { return impl_->trajectory; }
+const std::vector<NmeaSentence>& DeviceModel::nmea() const { return impl_->nmea; }
+const std::vector<ScenarioEvent>& DeviceModel::events() const { return impl_->scenario.events; }
+const DeviceErrors& DeviceModel::errors() const { return impl_->errors; }
+Eigen::Vector3d DeviceModel::gyro_bias_now_rads() const { return impl_->gyro_bias(impl_->now_s); }
+Eigen::Vector3d DeviceModel::accel_offset_now_mps2() const { return impl_->accel_offset(impl_->now_s); }
+double DeviceModel::temperature_degC() const { return impl_->temperature(impl_->now_s); }
 
 }  // namespace bbx::sim
