@@ -18,7 +18,7 @@
 #include <bbx/sim/dump.hpp>
 #include <bbx/sim/run_size.hpp>
 #include <bbx/sim/scenario_json.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 #include "cli.hpp"
 

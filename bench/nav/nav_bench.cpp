@@ -6,7 +6,7 @@
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/nav/navigate.hpp>
 #include <bbx/sim/scenario_json.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 #include "../../tests/nav/sim_drive.hpp"
 

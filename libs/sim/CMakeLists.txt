@@ -13,8 +13,10 @@ add_library(bbx_sim
   src/scenario_builders.cpp
   src/scenario_json.cpp
   src/run_size.cpp
-  src/simulate.cpp
-  src/simulation.cpp
+  src/scenario_json_write.cpp
+  src/scenario_segments_json.cpp
+  src/offline_run.cpp
+  src/device_model.cpp
   src/trajectory.cpp
 )
 add_library(bbx::sim ALIAS bbx_sim)

@@ -8,7 +8,7 @@
 
 #include <bbx/nav/navigate.hpp>
 #include <bbx/sim/scenario.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 namespace navtest {
 

@@ -4,7 +4,7 @@
 // motion, accelerometer gating and magnetic-disturbance rejection. Designed from the ideas of
 // Laidig & Seel 2023 (VQF: decoupled inclination/heading corrections, rest detection, magnetic
 // disturbance detection by field norm and dip), Mahony et al. 2008 (integral bias feedback of the
-// correction, eq. 13) and Madgwick et al. 2020 (acceleration and magnetic rejection with a
+// correction, Mahony2008 (13)) and Madgwick et al. 2020 (acceleration and magnetic rejection with a
 // bounded recovery); the equations are written out in docs/fusion.md, not taken from any code.
 //
 //  - tilt: the accelerometer, rotated into the earth frame, is compared with "up"; the estimate

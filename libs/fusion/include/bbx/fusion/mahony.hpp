@@ -1,6 +1,6 @@
 #pragma once
 // Mahony's explicit complementary filter (Mahony, Hamel, Pflimlin 2008, "Nonlinear
-// complementary filters on the special orthogonal group", IEEE TAC 53(5), eq. 32 in quaternion
+// complementary filters on the special orthogonal group", IEEE TAC 53(5); Mahony2008 (32) in quaternion
 // form) with the gravity and magnetic-field directions as the two vectorial measurements, in
 // double precision. The earth-frame field reference has its horizontal part on north, taken from
 // the current estimate (as Madgwick2010 (45)-(46)), so magnetic inclination need not be known.

@@ -6,7 +6,7 @@
 // counts and the register values are left as simulated (a dump of the run would not show it).
 #include <Eigen/Core>
 
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 namespace bbx::sim {
 
