@@ -3,15 +3,18 @@
 #include <Arduino.h>
 #include <avr/eeprom.h>
 #include <avr/wdt.h>
+#include <math.h>
 #include <string.h>
 
 #include "console.h"
 #include "defs.h"
 #include "dump.h"
+#include "events.h"
 #include "ext_eeprom.h"
 #include "gps.h"
 #include "mpu9250.h"
 #include "power.h"
+#include "rollover.h"
 #include "spi_sram.h"
 
 namespace acq {
@@ -24,6 +27,9 @@ namespace {
 using console::out;
 
 constexpr int16_t kInvalid = -32768;  // "no valid value" in a record (see README, "Records")
+// Magnetometer reading not new (ST1.DRDY = 0): hx = hy = hz = -32767, a value the AK8963 never
+// outputs in 16-bit mode (+-32760); the reading it would repeat is the previous record's.
+constexpr int16_t kMagNotNew = -32767;
 constexpr uint8_t kImuAttempts = 5;
 
 void init_record() {
@@ -46,14 +52,22 @@ void init_record() {
     op.lim[3 + i] = settings.lim_gyro_dps;
   }
   op.trig_gps_addr = 0xFFFFFFFFUL;
-  op.ext_version = 1;
+  op.ext_version = kOpExtVersion;
+  op.serial = events::device.serial;
+  op.event_counter = events::device.event_counter;
+  op.event_slot = 0xFF;
   op.post_trigger = settings.post_trigger;
   op.gps_next_addr = kGpsAreaStart;
   op.reset_cause = GPIOR0;  // MCUSR saved at boot (blackbox.ino)
   // Flags carried over from the factory record (thesis 3.2.1: "passed self-test", "CF exists").
   FactoryRecord f;
   eeprom_read_block(&f, reinterpret_cast<const void*>(0), sizeof f);
+  // Self-tests run only in o5, whose record is written only when every step ran: no record =
+  // not run (0), otherwise CF_ST_OK / CF_STH_OK say passed (1) or failed (2).
+  op.imu_st = op.mag_st = 0;
   if (f.ok == kCodeYes) {
+    op.imu_st = f.st_ok == kCodeYes ? 1 : 2;
+    op.mag_st = f.sth_ok == kCodeYes ? 1 : 2;
     op.cf_ok = kCodeYes;
     op.st_ok = f.st_ok == kCodeYes ? kCodeYes : kCodeNo;
     op.sth_ok = f.sth_ok == kCodeYes ? kCodeYes : kCodeNo;
@@ -117,12 +131,13 @@ void mag_for_record(int16_t h[3]) {
       g_last_h[1] = v[1];
       g_last_h[2] = v[2];
     }
+    h[0] = g_last_h[0];
+    h[1] = g_last_h[1];
+    h[2] = g_last_h[2];
   } else {
     ++op.mag_not_ready;
+    h[0] = h[1] = h[2] = kMagNotNew;
   }
-  h[0] = g_last_h[0];
-  h[1] = g_last_h[1];
-  h[2] = g_last_h[2];
 }
 
 void poweron_calibration() {
@@ -173,6 +188,69 @@ void poweron_calibration() {
   out.println();
 }
 
+// Delta-V over a sliding 150 ms window (Part 563.5 / UN R160 measure it over 150 ms for the
+// trigger and lock thresholds): |sum of (a - a_power_on) * dt| over the last 15 samples, all
+// three axes (the box does not know its mounting). Clipped samples make it a lower bound.
+class DeltaV {
+ public:
+  void begin(const int16_t a0[3]) {
+    memset(this, 0, sizeof *this);
+    for (uint8_t k = 0; k < 3; ++k) a0_[k] = a0[k];
+  }
+  void add(const int16_t a[3]) {
+    for (uint8_t k = 0; k < 3; ++k) {
+      const int16_t d = int16_t(constrain(int32_t(a[k]) - a0_[k], -32767L, 32767L));
+      sum_[k] += d - win_[i_][k];
+      win_[i_][k] = d;
+    }
+    i_ = uint8_t((i_ + 1) % kN);
+  }
+  uint16_t magnitude_x10() const {
+    // counts * (9.80665 / 2048) m/s^2 * 0.01 s * 3.6 km/h per m/s * 10
+    const float x = float(sum_[0]), y = float(sum_[1]), z = float(sum_[2]);
+    const float v = sqrtf(x * x + y * y + z * z) * (9.80665f / 2048.0f * 0.01f * 3.6f * 10.0f);
+    return v > 65535.0f ? 65535 : uint16_t(v + 0.5f);
+  }
+
+ private:
+  static constexpr uint8_t kN = 15;  // 150 ms at 100 Hz
+  int16_t win_[kN][3];
+  int32_t sum_[3];
+  int16_t a0_[3];
+  uint8_t i_;
+};
+
+// Event table and lock (events.h) for a triggered acquisition.
+void record_event() {
+  events::EventEntry e;
+  memset(&e, 0, sizeof e);
+  e.source = op.trig_source;
+  e.lock_reason = op.trig_source == events::kSrcRollover ? events::kLockRollover
+                  : op.delta_v_x10 >= events::kLockDeltaVx10 ? events::kLockDeltaV
+                                                             : events::kNotLocked;
+  e.delta_v_x10 = op.delta_v_x10;
+  e.tilt_deg = op.peak_tilt_deg;
+  e.clipped = op.clipped;
+  e.samples = op.samples_written;
+  e.trigger_index = op.trig_index;
+  memcpy(e.date, op.crash_date, sizeof e.date - 1);
+  memcpy(e.time, op.crash_time, sizeof e.time - 1);
+  op.lock_reason = e.lock_reason;
+  op.event_number = events::record(&e, &op.event_slot);
+  op.event_counter = events::device.event_counter;
+  console::begin_line(op.event_slot == 0xFF ? 'W' : 'I');
+  out.print(F("event "));
+  out.print(op.event_number);
+  out.print(F(": source="));
+  out.print(op.trig_source == events::kSrcRollover ? F("rollover") : F("threshold"));
+  out.print(F(" delta_v_kmh_x10="));
+  out.print(op.delta_v_x10);
+  out.print(F(" locked="));
+  out.print(op.lock_reason != events::kNotLocked ? F("yes") : F("no"));
+  if (op.event_slot == 0xFF) out.print(F(" NOT STORED: event table full of locked events"));
+  out.println();
+}
+
 inline int16_t abs16(int16_t v) { return v == -32768 ? 32767 : (v < 0 ? int16_t(-v) : v); }
 
 void write_config_area() { sram::write(kCfgAreaStart, reinterpret_cast<const uint8_t*>(&op), sizeof op); }
@@ -193,6 +271,10 @@ void print_summary() {
     out.print(op.trig_mpu_addr);
     out.print(F(" axes=0x"));
     console::print_hex(op.trig_axes, 2);
+    out.print(F(" source="));
+    out.print(op.trig_source == events::kSrcRollover ? F("rollover") : F("threshold"));
+    out.print(F(" tilt_deg="));
+    out.print(op.trig_tilt_deg);
   }
   out.println();
   console::begin_line('I');
@@ -212,6 +294,14 @@ void print_summary() {
   out.print(op.gps_bad);
   out.print(F(" gps_records="));
   out.print(op.gps_records);
+  out.print(F(" gps_incomplete="));
+  out.print(op.gps_incomplete);
+  out.print(F(" gps_orphans="));
+  out.print(op.gps_orphans);
+  out.print(F(" gps_pps="));
+  out.print(op.gps_pps);
+  out.print(F(" accel_clipped="));
+  out.print(op.clipped);
   out.print(F(" sample_service_us mean="));
   out.print(op.mean_sample_us);
   out.print(F(" max="));
@@ -286,7 +376,7 @@ bool load_from_eeprom() {
     a += n;
     left = uint16_t(left - n);
   }
-  return op.ext_version == 1;
+  return op.ext_version == kOpExtVersion;
 }
 
 void run() {
@@ -332,7 +422,7 @@ void run() {
         }
         if (e.kind == console::Kind::stop) break;
       }
-      gps::poll(0xFFFFFUL, false);  // keep the fields current for the trigger record
+      gps::poll_idle();  // keep the fields current for the trigger record
       power::idle();
     }
     if (!go) {
@@ -340,8 +430,13 @@ void run() {
       mpu::data_ready_detach();
       return;
     }
-    const int16_t lim_a = int16_t(int32_t(settings.lim_accel_g) * (16384 >> kOpAccelFs));  // counts
-    static_assert(kOpGyroFs == 3 && kOpAccelFs == 2, "threshold scaling assumes +-8 g / +-2000 dps");
+    const int16_t lim_a = int16_t(int32_t(settings.lim_accel_g) * kOpAccelLsbPerG);  // counts
+    static_assert(kOpGyroFs == 3 && kOpAccelFs == 3, "threshold and rollover scaling assume +-16 g / +-2000 dps");
+    const int16_t acc0[3] = {op.pc_mean[0], op.pc_mean[1], op.pc_mean[2]};
+    const int16_t gyr0[3] = {op.pc_mean[4], op.pc_mean[5], op.pc_mean[6]};
+    rollover::begin(acc0, gyr0);
+    DeltaV dv;
+    dv.begin(acc0);
     const int16_t lim_g = int16_t(int32_t(settings.lim_gyro_dps) * 164 / 10);  // 16.4 LSB/dps
     console::info(F("acquisition started"));
     console::flush();
@@ -376,6 +471,7 @@ void run() {
       }
       consecutive_timeouts = 0;
       const uint32_t t0 = micros();
+      const uint32_t edges = mpu::data_ready_edges();
       uint8_t is;
       int16_t rec[9];
       const bool imu_ok = mpu::read_sample(&raw, &is) == twi::Status::ok;
@@ -392,14 +488,29 @@ void run() {
       }
       mag_for_record(&rec[6]);
       sram::write(addr, reinterpret_cast<const uint8_t*>(rec), kMpuRecordBytes);  // AVR = little-endian
+      bool roll = false;
+      if (imu_ok) {
+        roll = rollover::update(&rec[0], &rec[3]);
+        dv.add(&rec[0]);
+        for (uint8_t k = 0; k < 3; ++k)
+          if (rec[k] == -32768 || rec[k] == 32767) {
+            if (op.clipped < 0xFFFF) ++op.clipped;
+            break;
+          }
+      }
+      if (triggered && dv.magnitude_x10() > op.delta_v_x10) op.delta_v_x10 = dv.magnitude_x10();
       if (!triggered && imu_ok) {  // a saturated -32768 from a good read still counts
         uint8_t axes = 0;
         for (uint8_t k = 0; k < 3; ++k) {
           if (abs16(rec[k]) > lim_a) axes |= uint8_t(1 << k);
           if (abs16(rec[3 + k]) > lim_g) axes |= uint8_t(8 << k);
         }
-        if (axes) {
+        if (axes || roll) {
           triggered = true;
+          op.trig_source = axes ? events::kSrcThreshold : events::kSrcRollover;
+          op.trig_tilt_deg = int16_t(rollover::tilt_deg() + 0.5f);
+          op.trig_rate_dps = int16_t(rollover::rate_dps() + 0.5f);
+          op.delta_v_x10 = dv.magnitude_x10();
           post_left = settings.post_trigger;
           op.crashed = kCodeYes;
           op.trig_mpu_addr = addr;
@@ -420,7 +531,7 @@ void run() {
       duty_sum_us += dt;
       ++duty_n;
       if (dt > op.max_sample_us) op.max_sample_us = uint16_t(dt > 65535 ? 65535 : dt);
-      gps::poll(op.last_mpu_addr, false);
+      gps::poll(op.last_mpu_addr, written - 1, edges, false);
       if (triggered) {
         if (post_left == 0) {
           op.stop_reason = 1;
@@ -438,7 +549,8 @@ void run() {
         break;
       }
     }
-    gps::end_recording();
+    gps::end_recording(op.last_mpu_addr);
+    op.peak_tilt_deg = int16_t(rollover::peak_tilt_deg() + 0.5f);
     op.samples_written = written;
     op.first_mpu_addr = written >= kMpuRecords ? addr : kMpuAreaStart;
     op.mean_sample_us = duty_n ? uint16_t(duty_sum_us / duty_n) : 0;
@@ -447,13 +559,31 @@ void run() {
   op.gps_records = gps::stats.records;
   op.gps_next_addr = gps::next_record_addr();
   op.gps_bad = gps::stats.sentences_bad;
+  op.gps_ok = gps::stats.sentences_ok;
+  op.gps_incomplete = gps::stats.incomplete;
+  op.gps_orphans = gps::stats.orphans;
+  op.gps_pps = gps::stats.pps_edges;
   op.i2c_failures = uint16_t(twi::stats.transfers_failed - i2c_fail0);
   write_config_area();
   print_summary();
+  // After the summary line (the end of the rig's duty window): EEPROM writes busy-wait.
+  if (op.crashed == kCodeYes) {
+    record_event();
+    write_config_area();
+  }
 
   const bool crashed = op.crashed == kCodeYes;
-  if (settings.ee_copy == 2 || (settings.ee_copy == 1 && crashed)) {
+  const bool want_copy = settings.ee_copy == 2 || (settings.ee_copy == 1 && crashed);
+  if (want_copy && events::device.copy_locked) {
+    // The pair holds a locked event: never overwritten (README "Events and locking").
+    op.ee_copy = 4;
+    op.copy_kept = 1;
+    console::begin_line('W');
+    out.print(F("eeprom copy: skipped, the 24AA1025 pair holds locked event "));
+    out.println(events::device.copy_event);
+  } else if (want_copy) {
     op.ee_copy = copy_to_eeprom() ? 1 : 2;
+    if (op.ee_copy == 1) events::set_copy(op.event_number, op.lock_reason != events::kNotLocked);
   } else {
     op.ee_copy = 3;
     console::info(F("eeprom copy: skipped (no crash, or E0)"));

@@ -8,6 +8,7 @@
 #include "console.h"
 #include "defs.h"
 #include "ext_eeprom.h"
+#include "events.h"
 #include "gps.h"
 #include "modes.h"
 #include "mpu9250.h"
@@ -125,10 +126,17 @@ void setup() {
   console::begin();
   wdt_enable(WDTO_2S);
   console::begin_line('I');
-  out.println(F("bbx black box firmware " BBX_FW_VERSION " (ATmega2560 16 MHz, dump format 1)"));
+  out.println(F("bbx black box firmware " BBX_FW_VERSION " (ATmega2560 16 MHz, dump format 2)"));
   print_reset_cause();
   twi::begin(400000UL);
   gps::begin();
+  events::begin();
+  console::begin_line('I');
+  out.print(F("device serial="));
+  if (events::device.serial == 0xFFFFFFFFUL) out.print(F("not-programmed"));
+  else out.print(events::device.serial);
+  out.print(F(" events="));
+  out.println(events::device.event_counter);
   probe_devices();
   // Thesis 3.4: power on with the centre button held -> test menu.
   if (console::keypad_now() == console::kBtnCenter) {
@@ -181,6 +189,6 @@ void loop() {
       default: break;
     }
   }
-  gps::poll(0xFFFFFUL, false);
+  gps::poll_idle();
   power::idle();
 }

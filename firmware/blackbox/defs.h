@@ -4,7 +4,8 @@
 #pragma once
 #include <stdint.h>
 
-#define BBX_FW_VERSION "1.0.0"
+#define BBX_FW_VERSION "2.0.0"
+#define BBX_DUMP_FORMAT 2
 
 // ---- Yes/no codes of the source (Defs.h COD_SIM / COD_NAO): two ASCII 'S' or 'N'.
 constexpr uint16_t kCodeYes = 0x5353;  // "SS"
@@ -27,7 +28,10 @@ static_assert(kGpsAreaStart + uint32_t(kGpsRecords) * kGpsRecordBytes == kGpsAre
 
 // ---- Operation defaults (Defs.h OP_*, LIMIAR_*).
 constexpr uint8_t kSampleRateDiv100Hz = 9;  // SMPLRT_DIV: 1 kHz / (1 + 9) = 100 Hz
-constexpr uint8_t kOpAccelFs = 2;           // ACCEL_FS_SEL 2 = +-8 g
+// ACCEL_FS_SEL 3 = +-16 g: a departure from the seed's +-8 g (Defs.h OP_ESC_ACEL), because a
+// 50 km/h barrier crash peaks near 24 g; +-16 g is the MPU-9250's widest range (README).
+constexpr uint8_t kOpAccelFs = 3;
+constexpr int16_t kOpAccelLsbPerG = 16384 >> kOpAccelFs;  // 2048
 constexpr uint8_t kOpGyroFs = 3;            // GYRO_FS_SEL 3 = +-2000 dps
 // DLPF_CFG 3 (gyro 41 Hz / 5.9 ms; accel A_DLPF_CFG 3 = 44.8 Hz / 4.88 ms, register map p.13-15):
 // below the 50 Hz Nyquist limit of 100 Hz sampling (anti-aliasing) while a 50-150 ms crash pulse
@@ -99,5 +103,12 @@ namespace gpsoff {
 constexpr uint8_t STATUS = 0, TIME = 2, DATE = 13, LAT = 20, NS = 31, LON = 33, EW = 45;
 constexpr uint8_t SPEED_KN = 47, COURSE = 55, PDOP = 63, HDOP = 69, VDOP = 75, SPEED_KMH = 81;
 constexpr uint8_t SPEED_UNIT = 88, FIX = 90, SATS = 92, ALT = 95, ALT_UNIT = 102, MPU_ADDR = 104;
-constexpr uint8_t END = 109;  // first unused byte
+// bbx v2, in gps_dados' free bytes: sentence mask (gps::kRmc..kPps), then 24-bit little-endian
+// sample numbers of each sentence's '$' (RMC, VTG, GGA, GSA), the sample before the PPS edge and
+// the microseconds from that sample's data-ready edge to the PPS edge (uint16).
+constexpr uint8_t MASK = 109, AT_RMC = 110, AT_VTG = 113, AT_GGA = 116, AT_GSA = 119;
+constexpr uint8_t PPS_SAMPLE = 122, PPS_US = 125;
+constexpr uint8_t END = 127;  // first unused byte
+static_assert(END <= 128, "gps_dados is 128 bytes");
 }  // namespace gpsoff
+constexpr uint8_t kPinGpsPps = 3;  // D3 = PE5 = INT5, rising edge (bbx v2; not in the thesis)

@@ -7,7 +7,10 @@
 
 #include "console.h"
 #include "defs.h"
+#include "events.h"
 #include "ext_eeprom.h"
+#include "gps.h"
+#include "rollover.h"
 #include "spi_sram.h"
 
 namespace dump {
@@ -136,6 +139,14 @@ void field_text(const __FlashStringHelper* name, const void* p, uint8_t max) {
 }
 int32_t addr_or_none(uint32_t a, bool valid) { return valid ? int32_t(a) : -1; }
 
+// A 24-bit sample number of a GPS record, widened against the acquisition's last sample (the GPS
+// ring spans minutes, far less than the 46 h after which 24 bits wrap).
+int32_t sample24(const OpRecord& op, const uint8_t* p) {
+  const uint32_t s = uint32_t(p[0]) | (uint32_t(p[1]) << 8) | (uint32_t(p[2]) << 16);
+  const uint32_t last = op.samples_written ? op.samples_written - 1 : 0;
+  return int32_t((last - ((last - s) & 0xFFFFFFUL)) & 0x7FFFFFFFUL);
+}
+
 void read_bytes(Source src, uint32_t addr, uint8_t* buf, uint8_t n) {
   if (src == Source::sram) {
     sram::read(addr, buf, n);
@@ -150,7 +161,7 @@ void read_bytes(Source src, uint32_t addr, uint8_t* buf, uint8_t n) {
 
 }  // namespace
 
-void version_line() { out.print(F("#[bbx 1]#\n")); }
+void version_line() { out.print(F("#[bbx 2]#\n")); }
 void end_marker() {
   out.print(F("#[end]#\n"));
   console::flush();
@@ -272,6 +283,23 @@ void poweron_section(const OpRecord& op) {
   field_i(F("last_mpu_address"), addr_or_none(op.last_mpu_addr, op.samples_written > 0));
   field_text(F("crash_date"), op.crash_date, 7);
   field_text(F("crash_time"), op.crash_time, 11);
+  // format 2
+  field_text(F("firmware_version"), BBX_FW_VERSION, 11);
+  field_i(F("device_serial"), op.serial == 0xFFFFFFFFUL ? -1 : int32_t(op.serial & 0x7FFFFFFFUL));
+  field_u(F("event_number"), op.event_number);
+  field_u(F("event_counter"), op.event_counter);
+  field_u(F("trigger_source"), op.trig_source);
+  field_u(F("trigger_rollover_tilt_deg"), uint16_t(rollover::kTiltCriticalDeg));
+  field_u(F("trigger_rollover_rate_dps"), uint16_t(rollover::kRate0Dps));
+  field_i(F("trigger_tilt_deg"), op.trig_tilt_deg);
+  field_i(F("trigger_tilt_rate_dps"), op.trig_rate_dps);
+  field_i(F("peak_tilt_deg"), op.peak_tilt_deg);
+  field_u(F("delta_v_kmh_x10"), op.delta_v_x10);
+  field_u(F("accel_clipped_samples"), op.clipped);
+  field_u(F("event_locked"), op.lock_reason != events::kNotLocked ? kCodeYes : kCodeNo);
+  field_u(F("lock_reason"), op.lock_reason);
+  field_u(F("imu_self_test"), op.imu_st);
+  field_u(F("mag_self_test"), op.mag_st);
   section_end('l');
 }
 
@@ -296,8 +324,9 @@ void mpu_section(const OpRecord& op, Source src) {
   field_i(F("first_address"), addr_or_none(op.first_mpu_addr, any));
   field_i(F("last_address"), addr_or_none(op.last_mpu_addr, any));
   field_i(F("trigger_address"), addr_or_none(op.trig_mpu_addr, crashed));
+  const uint32_t n = op.samples_written >= kMpuRecords ? kMpuRecords : op.samples_written;
+  field_u(F("first_sample_number"), op.samples_written - n);  // format 2
   if (any) {
-    const uint32_t n = op.samples_written >= kMpuRecords ? kMpuRecords : op.samples_written;
     uint32_t a = op.first_mpu_addr;
     uint8_t rec[kMpuRecordBytes];
     for (uint32_t i = 0; i < n; ++i) {
@@ -352,6 +381,13 @@ void gps_section(const OpRecord& op, Source src) {
         {gpsoff::SPEED_KMH, 6}, {gpsoff::SPEED_UNIT, 1}, {gpsoff::FIX, 1}, {gpsoff::SATS, 2},
         {gpsoff::ALT, 6},      {gpsoff::ALT_UNIT, 1}};
     for (const Slot& s : kSlots) g_line.text(&r[s.off], s.max, true);
+    // format 2: sentence mask, the sample number at each sentence's '$' (-1: absent), PPS stamp.
+    const uint8_t mask = r[gpsoff::MASK];
+    g_line.u32(mask);
+    static const uint8_t kAt[] = {gpsoff::AT_RMC, gpsoff::AT_VTG, gpsoff::AT_GGA, gpsoff::AT_GSA, gpsoff::PPS_SAMPLE};
+    static const uint8_t kBit[] = {gps::kRmc, gps::kVtg, gps::kGga, gps::kGsa, gps::kPps};
+    for (uint8_t k = 0; k < 5; ++k) g_line.i32((mask & kBit[k]) ? sample24(op, &r[kAt[k]]) : -1);
+    g_line.i32((mask & gps::kPps) ? int32_t(uint16_t(r[gpsoff::PPS_US]) | (uint16_t(r[gpsoff::PPS_US + 1]) << 8)) : -1);
     g_line.end();
     a += kGpsRecordBytes;
     if (a >= kGpsAreaEnd) a = kGpsAreaStart;
@@ -359,10 +395,61 @@ void gps_section(const OpRecord& op, Source src) {
   section_end('g');
 }
 
+void health_section(const OpRecord& op) {
+  section_begin('h');
+  field_u(F("samples_written"), op.samples_written);
+  field_u(F("mag_present"), op.mag_present);
+  field_u(F("mag_not_ready"), op.mag_not_ready);
+  field_u(F("mag_overflow"), op.mag_overflow);
+  field_u(F("imu_read_errors"), op.imu_read_errors);
+  field_u(F("drdy_timeouts"), op.drdy_timeouts);
+  field_u(F("i2c_failures"), op.i2c_failures);
+  field_u(F("gps_sentences_ok"), op.gps_ok);
+  field_u(F("gps_sentences_bad"), op.gps_bad);
+  field_u(F("gps_records"), op.gps_records);
+  field_u(F("gps_records_incomplete"), op.gps_incomplete);
+  field_u(F("gps_sentences_orphaned"), op.gps_orphans);
+  field_u(F("gps_pps_edges"), op.gps_pps);
+  field_u(F("sample_service_mean_us"), op.mean_sample_us);
+  field_u(F("sample_service_max_us"), op.max_sample_us);
+  field_u(F("stop_reason"), op.stop_reason);
+  field_u(F("eeprom_copy"), op.ee_copy);
+  field_u(F("reset_cause"), op.reset_cause);
+  section_end('h');
+}
+
+void events_section() {
+  section_begin('e');
+  field_u(F("event_counter"), events::device.event_counter);
+  field_u(F("table_slots"), events::kEventSlots);
+  field_u(F("copy_event"), events::device.copy_event);
+  field_u(F("copy_locked"), events::device.copy_locked);
+  events::EventEntry e;
+  for (uint8_t i = 0; i < events::kEventSlots; ++i) {
+    if (!events::read_entry(i, &e)) continue;
+    g_line.begin();
+    g_line.u32(i);
+    g_line.u32(e.number);
+    g_line.u32(e.source);
+    g_line.u32(e.lock_reason);
+    g_line.u32(e.delta_v_x10);
+    g_line.i32(e.tilt_deg);
+    g_line.u32(e.clipped);
+    g_line.u32(e.samples);
+    g_line.u32(e.trigger_index);
+    g_line.text(reinterpret_cast<const uint8_t*>(e.date), 6, true);
+    g_line.text(reinterpret_cast<const uint8_t*>(e.time), 10, true);
+    g_line.end();
+  }
+  section_end('e');
+}
+
 void full(const OpRecord& op, Source src) {
   version_line();
   if (!factory_section()) console::warn(F("no factory calibration in the internal EEPROM: section f omitted"));
   poweron_section(op);
+  health_section(op);
+  events_section();
   mpu_section(op, src);
   gps_section(op, src);
   end_marker();

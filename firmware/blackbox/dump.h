@@ -1,4 +1,4 @@
-// The serial dump in docs/dump-format.md version 1: sections f, l, m, g, each record line with a
+// The serial dump in docs/dump-format.md version 2: sections f, l, h, e, m, g, each record line with a
 // CRC-16/CCITT-FALSE computed while it is printed and each section closed by its record count.
 // Text formatting happens only here, never in the sampling loop.
 #pragma once
@@ -24,6 +24,8 @@ bool factory_section();
 void poweron_section(const OpRecord& op);
 void mpu_section(const OpRecord& op, Source src);
 void gps_section(const OpRecord& op, Source src);
+void health_section(const OpRecord& op);  // format 2: h
+void events_section();                    // format 2: e (internal EEPROM event table)
 // Whole dump: version, f (if stored), l, m, g, end marker.
 void full(const OpRecord& op, Source src);
 

@@ -184,7 +184,7 @@ void run() {
   memset(&g_rec, 0, sizeof g_rec);
   g_rec.ok = kCodeNo;
   // Item 1: header. Date from the GPS when an RMC with a date arrived, else CF_HOJE.
-  gps::poll(0xFFFFFUL, false);
+  gps::poll_idle();
   const char* d = gps::date_ddmmyy();
   char date[9];
   if (strlen(d) == 6) {

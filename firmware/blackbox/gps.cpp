@@ -5,23 +5,50 @@
 
 #include "console.h"
 #include "defs.h"
+#include "mpu9250.h"
 #include "spi_sram.h"
 
 namespace gps {
 
-Stats stats = {0, 0, 0};
+Stats stats = {0, 0, 0, 0, 0, 0};
 
 namespace {
 
 constexpr uint8_t kMaxSentence = 100;  // NMEA 0183 limits a sentence to 82 characters
+// An epoch's sentences come back to back (a burst); a 200 ms silence ends the burst. At 9600 Bd
+// a byte takes 1.04 ms, so no receiver pauses that long inside one epoch's output.
+constexpr uint16_t kBurstGapMs = 200;
 char g_line[kMaxSentence + 1];
 uint8_t g_len = 0;
 bool g_in_sentence = false;
 bool g_discard = false;
+uint32_t g_dollar_sample = 0;  // sample number when this sentence's '$' was read
 
-uint8_t g_data[kGpsRecordBytes];  // gps_dados working copy
+uint8_t g_rec[kGpsRecordBytes];   // epoch being assembled (gps_dados layout + v2 bytes)
+uint8_t g_last[kGpsRecordBytes];  // last closed epoch
+bool g_open = false;
+bool g_timed = false;             // the open epoch has its fix time (RMC, GGA or GLL)
+char g_time[11];                  // that time, as received
+uint32_t g_last_byte_ms = 0;
 bool g_recording = false;
 uint16_t g_next_slot = 0;
+
+// PPS: the ISR stamps the data-ready edge count and the microseconds since that edge.
+volatile bool g_pps = false;
+volatile uint32_t g_pps_edges = 0;
+volatile uint32_t g_pps_us = 0;
+bool g_pps_pending = false;        // a PPS not yet given to an epoch
+uint32_t g_pps_sample = 0;
+uint16_t g_pps_offset_us = 0;
+uint32_t g_pps_ms = 0;
+
+void on_pps() {
+  uint32_t e, us;
+  mpu::edge_snapshot_isr(&e, &us);
+  g_pps_edges = e;
+  g_pps_us = us;
+  g_pps = true;
+}
 
 int8_t hex_value(char c) {
   if (c >= '0' && c <= '9') return int8_t(c - '0');
@@ -48,53 +75,127 @@ void split(char* body) {
 
 const char* field(uint8_t i) { return i < g_nfields ? g_field[i] : ""; }
 
-// Copies field i into slot [off, off+size) as a NUL-terminated string; false if it does not fit.
-bool put(uint8_t off, uint8_t size, uint8_t i) {
+bool fits(uint8_t size, uint8_t i) { return strlen(field(i)) + 1 <= size; }
+void put(uint8_t off, uint8_t size, uint8_t i) {
   const char* f = field(i);
-  const size_t n = strlen(f);
-  if (n + 1 > size) return false;
-  memset(&g_data[off], 0, size);
-  memcpy(&g_data[off], f, n);
+  memset(&g_rec[off], 0, size);
+  memcpy(&g_rec[off], f, strlen(f));
+}
+
+void put24(uint8_t off, uint32_t v) {
+  g_rec[off] = uint8_t(v);
+  g_rec[off + 1] = uint8_t(v >> 8);
+  g_rec[off + 2] = uint8_t(v >> 16);
+}
+
+struct Slot {
+  uint8_t off, size, field;
+};
+// Field copies per sentence type: (gps_dados offset, slot size with NUL, NMEA field number).
+const Slot kRmcSlots[] PROGMEM = {{gpsoff::TIME, 11, 1},     {gpsoff::STATUS, 2, 2}, {gpsoff::LAT, 11, 3},
+                                  {gpsoff::NS, 2, 4},        {gpsoff::LON, 12, 5},   {gpsoff::EW, 2, 6},
+                                  {gpsoff::SPEED_KN, 8, 7},  {gpsoff::COURSE, 8, 8}, {gpsoff::DATE, 7, 9}};
+const Slot kVtgSlots[] PROGMEM = {{gpsoff::SPEED_KMH, 7, 7}, {gpsoff::SPEED_UNIT, 2, 8}};
+const Slot kGgaSlots[] PROGMEM = {{gpsoff::SATS, 3, 7}, {gpsoff::ALT, 7, 9}, {gpsoff::ALT_UNIT, 2, 10}};
+const Slot kGsaSlots[] PROGMEM = {{gpsoff::FIX, 2, 2}, {gpsoff::PDOP, 6, 15}, {gpsoff::HDOP, 6, 16},
+                                  {gpsoff::VDOP, 6, 17}};
+const Slot kGllSlots[] PROGMEM = {{gpsoff::LAT, 11, 1}, {gpsoff::NS, 2, 2}, {gpsoff::LON, 12, 3},
+                                  {gpsoff::EW, 2, 4}};
+
+struct Kind {
+  const Slot* slots;
+  uint8_t n;
+  uint8_t bit;       // record mask bit (0: not part of the epoch record's mask)
+  uint8_t at;        // arrival stamp offset (0: none)
+  int8_t time_field; // NMEA field with the fix time (-1: untimed)
+};
+
+bool kind_of(const char* type, Kind* k) {
+  if (!strcmp(type, "RMC")) *k = {kRmcSlots, 9, kRmc, gpsoff::AT_RMC, 1};
+  else if (!strcmp(type, "VTG")) *k = {kVtgSlots, 2, kVtg, gpsoff::AT_VTG, -1};
+  else if (!strcmp(type, "GGA")) *k = {kGgaSlots, 3, kGga, gpsoff::AT_GGA, 1};
+  else if (!strcmp(type, "GSA")) *k = {kGsaSlots, 4, kGsa, gpsoff::AT_GSA, -1};
+  else if (!strcmp(type, "GLL")) *k = {kGllSlots, 4, 0, 0, 5};
+  else return false;  // GSV and other types: valid sentences without fields in gps_dados
   return true;
 }
 
-bool apply(const char* type) {
-  bool ok = true;
-  if (!strcmp(type, "RMC")) {
-    // $xxRMC,time,status,lat,N/S,lon,E/W,speed_kn,course,date,...
-    ok = put(gpsoff::TIME, 11, 1) && put(gpsoff::STATUS, 2, 2) && put(gpsoff::LAT, 11, 3) &&
-         put(gpsoff::NS, 2, 4) && put(gpsoff::LON, 12, 5) && put(gpsoff::EW, 2, 6) &&
-         put(gpsoff::SPEED_KN, 8, 7) && put(gpsoff::COURSE, 8, 8) && put(gpsoff::DATE, 7, 9);
-  } else if (!strcmp(type, "VTG")) {
-    // $xxVTG,course_t,T,course_m,M,speed_kn,N,speed_kmh,K,mode
-    ok = put(gpsoff::SPEED_KMH, 7, 7) && put(gpsoff::SPEED_UNIT, 2, 8);
-  } else if (!strcmp(type, "GGA")) {
-    // $xxGGA,time,lat,N/S,lon,E/W,quality,sats,hdop,alt,M,...
-    ok = put(gpsoff::SATS, 3, 7) && put(gpsoff::ALT, 7, 9) && put(gpsoff::ALT_UNIT, 2, 10);
-  } else if (!strcmp(type, "GSA")) {
-    // $xxGSA,mode,fix(1/2/3),sv x12,pdop,hdop,vdop
-    ok = put(gpsoff::FIX, 2, 2) && put(gpsoff::PDOP, 6, 15) && put(gpsoff::HDOP, 6, 16) &&
-         put(gpsoff::VDOP, 6, 17);
-  } else if (!strcmp(type, "GLL")) {
-    // $xxGLL,lat,N/S,lon,E/W,time,status: position fields only (time and status come from RMC)
-    ok = put(gpsoff::LAT, 11, 1) && put(gpsoff::NS, 2, 2) && put(gpsoff::LON, 12, 3) &&
-         put(gpsoff::EW, 2, 4);
-  }
-  // GSV and other types: valid sentences without fields in gps_dados.
-  return ok;
-}
-
-void store_record(uint32_t mpu_addr) {
+void store(uint32_t mpu_addr) {
   // GPS_ADR_SRAM: 5 bytes = the MPU record address as 5 upper-case hex digits (no terminator).
   static const char kHex[] = "0123456789ABCDEF";
-  for (uint8_t i = 0; i < 5; ++i) g_data[gpsoff::MPU_ADDR + i] = uint8_t(kHex[(mpu_addr >> (4 * (4 - i))) & 0xF]);
+  for (uint8_t i = 0; i < 5; ++i) g_rec[gpsoff::MPU_ADDR + i] = uint8_t(kHex[(mpu_addr >> (4 * (4 - i))) & 0xF]);
   const uint32_t addr = kGpsAreaStart + uint32_t(g_next_slot) * kGpsRecordBytes;
-  sram::write(addr, g_data, kGpsRecordBytes);
+  sram::write(addr, g_rec, kGpsRecordBytes);
   g_next_slot = uint16_t((g_next_slot + 1) % kGpsRecords);
   ++stats.records;
 }
 
-void finish_sentence(uint32_t mpu_addr) {
+// Ends the open epoch: a timed one is kept (and stored while recording), an untimed one
+// (only VTG/GSA, no fix time to tie them to) is dropped and counted.
+void close_epoch(uint32_t mpu_addr) {
+  if (!g_open) return;
+  g_open = false;
+  if (!g_timed) {
+    ++stats.orphans;
+    return;
+  }
+  if ((g_rec[gpsoff::MASK] & (kRmc | kVtg | kGga | kGsa)) != (kRmc | kVtg | kGga | kGsa)) ++stats.incomplete;
+  if (g_recording) store(mpu_addr);
+  memcpy(g_last, g_rec, sizeof g_rec);
+}
+
+void open_epoch(uint32_t now_ms) {
+  memset(g_rec, 0, sizeof g_rec);
+  g_open = true;
+  g_timed = false;
+  g_time[0] = '\0';
+  // The PPS edge marks the start of the second whose fix these sentences report; it precedes
+  // the burst by the receiver's latency (< 1 s).
+  if (g_pps_pending && now_ms - g_pps_ms < 1000) {
+    g_rec[gpsoff::MASK] |= kPps;
+    put24(gpsoff::PPS_SAMPLE, g_pps_sample);
+    g_rec[gpsoff::PPS_US] = uint8_t(g_pps_offset_us);
+    g_rec[gpsoff::PPS_US + 1] = uint8_t(g_pps_offset_us >> 8);
+  }
+  g_pps_pending = false;
+}
+
+bool apply(const char* type, uint32_t mpu_addr, uint32_t now_ms) {
+  Kind k;
+  if (!kind_of(type, &k)) return true;
+  Slot s;
+  for (uint8_t i = 0; i < k.n; ++i) {
+    memcpy_P(&s, &k.slots[i], sizeof s);
+    if (!fits(s.size, s.field)) return false;  // a too-long field rejects the whole sentence
+  }
+  const char* t = k.time_field >= 0 ? field(uint8_t(k.time_field)) : "";
+  const bool timed = k.time_field >= 0 && t[0] != '\0';
+  if (g_open) {
+    // A different fix time, or a second sentence of a type the epoch already has, starts a
+    // new epoch: a record never mixes two.
+    const bool other_time = timed && g_timed && strcmp(t, g_time) != 0;
+    const bool repeat = k.bit && (g_rec[gpsoff::MASK] & k.bit);
+    if (other_time || repeat) close_epoch(mpu_addr);
+  }
+  if (!g_open) open_epoch(now_ms);
+  if (timed && !g_timed) {
+    g_timed = true;
+    strncpy(g_time, t, sizeof g_time - 1);
+    g_time[sizeof g_time - 1] = '\0';
+  }
+  for (uint8_t i = 0; i < k.n; ++i) {
+    memcpy_P(&s, &k.slots[i], sizeof s);
+    put(s.off, s.size, s.field);
+  }
+  if (k.bit) {
+    g_rec[gpsoff::MASK] |= k.bit;
+    put24(k.at, g_dollar_sample);
+  }
+  if ((g_rec[gpsoff::MASK] & (kRmc | kVtg | kGga | kGsa)) == (kRmc | kVtg | kGga | kGsa)) close_epoch(mpu_addr);
+  return true;
+}
+
+void finish_sentence(uint32_t mpu_addr, uint32_t now_ms) {
   g_line[g_len] = '\0';
   char* star = strchr(g_line, '*');
   if (!star || star[1] == '\0' || star[2] == '\0' || star[3] != '\0') {
@@ -111,30 +212,41 @@ void finish_sentence(uint32_t mpu_addr) {
   *star = '\0';
   split(g_line);
   const char* id = field(0);  // e.g. "GPRMC", "GNGGA"
-  if (strlen(id) != 5) {
-    ++stats.sentences_bad;
-    return;
-  }
-  if (!apply(id + 2)) {
+  if (strlen(id) != 5 || !apply(id + 2, mpu_addr, now_ms)) {
     ++stats.sentences_bad;
     return;
   }
   ++stats.sentences_ok;
-  if (g_recording && !strcmp(id + 2, "RMC")) store_record(mpu_addr);
 }
 
 }  // namespace
 
 void begin() {
   Serial3.begin(9600);
-  memset(g_data, 0, sizeof g_data);
+  memset(g_rec, 0, sizeof g_rec);
+  memset(g_last, 0, sizeof g_last);
 }
 
-void poll(uint32_t mpu_addr, bool echo) {
+void poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo) {
+  const uint32_t now = millis();
+  if (g_pps) {
+    noInterrupts();
+    const uint32_t e = g_pps_edges, us = g_pps_us;
+    g_pps = false;
+    interrupts();
+    // The sample whose data-ready edge preceded the PPS: `sample` belongs to edge `edges`.
+    g_pps_sample = sample - (edges - e);
+    g_pps_offset_us = us > 65535 ? 65535 : uint16_t(us);
+    g_pps_ms = now;
+    g_pps_pending = g_recording;
+    if (g_recording) ++stats.pps_edges;
+  }
+  if (g_open && !g_in_sentence && now - g_last_byte_ms > kBurstGapMs) close_epoch(mpu_addr);
   // Bounded: at most one receive ring (64 bytes) per call.
   for (uint8_t budget = 0; budget < 64 && Serial3.available() > 0; ++budget) {
     const int v = Serial3.read();
     if (v < 0) break;
+    g_last_byte_ms = now;
     const char c = char(v);
     if (echo) console::out.write(uint8_t(c));
     if (c == '$') {
@@ -142,6 +254,7 @@ void poll(uint32_t mpu_addr, bool echo) {
       g_in_sentence = true;
       g_discard = false;
       g_len = 0;
+      g_dollar_sample = sample;
       continue;
     }
     if (!g_in_sentence) continue;  // noise between sentences
@@ -149,7 +262,7 @@ void poll(uint32_t mpu_addr, bool echo) {
     if (c == '\n') {
       g_in_sentence = false;
       if (g_discard) ++stats.sentences_bad;
-      else finish_sentence(mpu_addr);
+      else finish_sentence(mpu_addr, now);
       continue;
     }
     if (uint8_t(c) < 0x20 || uint8_t(c) > 0x7E || g_len >= kMaxSentence) {
@@ -161,11 +274,19 @@ void poll(uint32_t mpu_addr, bool echo) {
 }
 
 void begin_recording() {
+  g_open = false;  // an epoch begun before 'S' has no sample stamps: not stored
   g_recording = true;
   g_next_slot = 0;
-  stats.records = 0;
+  stats.records = stats.incomplete = stats.orphans = stats.pps_edges = 0;
+  g_pps = g_pps_pending = false;
+  pinMode(kPinGpsPps, INPUT);
+  attachInterrupt(digitalPinToInterrupt(kPinGpsPps), on_pps, RISING);
 }
-void end_recording() { g_recording = false; }
+void end_recording(uint32_t mpu_addr) {
+  detachInterrupt(digitalPinToInterrupt(kPinGpsPps));
+  close_epoch(mpu_addr);
+  g_recording = false;
+}
 uint32_t next_record_addr() { return kGpsAreaStart + uint32_t(g_next_slot) * kGpsRecordBytes; }
 uint32_t last_record_addr() {
   if (stats.records == 0) return kGpsAreaStart;
@@ -173,28 +294,27 @@ uint32_t last_record_addr() {
   return kGpsAreaStart + uint32_t(last) * kGpsRecordBytes;
 }
 
-const char* date_ddmmyy() { return reinterpret_cast<const char*>(&g_data[gpsoff::DATE]); }
-const char* time_hhmmss() { return reinterpret_cast<const char*>(&g_data[gpsoff::TIME]); }
-const uint8_t* current() { return g_data; }
+const char* date_ddmmyy() { return reinterpret_cast<const char*>(&g_last[gpsoff::DATE]); }
+const char* time_hhmmss() { return reinterpret_cast<const char*>(&g_last[gpsoff::TIME]); }
 
 void print_current() {
   console::begin_line('I');
   console::out.print(F("gps status="));
-  console::out.print(reinterpret_cast<const char*>(&g_data[gpsoff::STATUS]));
+  console::out.print(reinterpret_cast<const char*>(&g_last[gpsoff::STATUS]));
   console::out.print(F(" time="));
   console::out.print(time_hhmmss());
   console::out.print(F(" date="));
   console::out.print(date_ddmmyy());
   console::out.print(F(" lat="));
-  console::out.print(reinterpret_cast<const char*>(&g_data[gpsoff::LAT]));
-  console::out.print(reinterpret_cast<const char*>(&g_data[gpsoff::NS]));
+  console::out.print(reinterpret_cast<const char*>(&g_last[gpsoff::LAT]));
+  console::out.print(reinterpret_cast<const char*>(&g_last[gpsoff::NS]));
   console::out.print(F(" lon="));
-  console::out.print(reinterpret_cast<const char*>(&g_data[gpsoff::LON]));
-  console::out.print(reinterpret_cast<const char*>(&g_data[gpsoff::EW]));
+  console::out.print(reinterpret_cast<const char*>(&g_last[gpsoff::LON]));
+  console::out.print(reinterpret_cast<const char*>(&g_last[gpsoff::EW]));
   console::out.print(F(" kn="));
-  console::out.print(reinterpret_cast<const char*>(&g_data[gpsoff::SPEED_KN]));
+  console::out.print(reinterpret_cast<const char*>(&g_last[gpsoff::SPEED_KN]));
   console::out.print(F(" sats="));
-  console::out.print(reinterpret_cast<const char*>(&g_data[gpsoff::SATS]));
+  console::out.print(reinterpret_cast<const char*>(&g_last[gpsoff::SATS]));
   console::out.print(F(" ok="));
   console::out.print(stats.sentences_ok);
   console::out.print(F(" bad="));

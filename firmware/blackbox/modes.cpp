@@ -250,7 +250,7 @@ void test_gps(uint8_t n) {
     } else if (console::stop_requested(false)) {
       break;
     }
-    gps::poll(0xFFFFFUL, n != 10);
+    gps::poll_idle(n != 10);
     if (n == 10 && millis() - t_last >= 1000) {
       t_last = millis();
       gps::print_current();
@@ -484,7 +484,7 @@ void run_operation(int32_t n) {
       break;
     case 3:
       console::info(F("o3 dump of the SRAM (last acquisition of this power cycle)"));
-      if (acq::op.ext_version != 1) {
+      if (acq::op.ext_version != kOpExtVersion) {
         console::error(F("o3: no acquisition since power-on"));
         break;
       }

@@ -15,10 +15,12 @@ namespace {
 
 volatile bool g_drdy = false;
 volatile uint32_t g_edges = 0;
+volatile uint32_t g_edge_us = 0;
 
 void on_data_ready() {
   g_drdy = true;
   g_edges = g_edges + 1;
+  g_edge_us = micros();
 }
 
 constexpr uint8_t kAttempts = 3;
@@ -118,6 +120,10 @@ void data_ready_clear() {
   g_drdy = false;
   uint8_t is;
   read_int_status(&is);  // a latch left high (nobody read INT_STATUS) gives no new edge
+}
+void edge_snapshot_isr(uint32_t* edges, uint32_t* us_since) {
+  *edges = g_edges;
+  *us_since = micros() - g_edge_us;
 }
 uint32_t data_ready_edges() {
   noInterrupts();

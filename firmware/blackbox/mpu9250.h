@@ -35,6 +35,8 @@ void data_ready_clear();  // forget a pending edge and release the INT latch (re
 // Sleeps until a data-ready edge (or INT seen stuck high for a full timeout/2); false on timeout.
 bool data_ready_wait(uint16_t timeout_ms);
 uint32_t data_ready_edges();
+// From another ISR (interrupts off): edges so far and microseconds since the latest one.
+void edge_snapshot_isr(uint32_t* edges, uint32_t* us_since);
 
 // ---- AK8963.
 struct MagState {

@@ -107,6 +107,25 @@ struct OpRecord {
   uint8_t reset_cause;       // MCUSR at boot
   uint16_t max_sample_us;    // longest data-ready -> record stored time (sleeping included)
   uint16_t mean_sample_us;   // mean of the same
+  // ---- extension version 2 (firmware 2.x, dump format 2)
+  uint32_t serial;           // device serial (events.h; 0xFFFFFFFF not programmed)
+  uint32_t event_number;     // number of this acquisition's event (0: no event)
+  uint32_t event_counter;    // events since manufacture, after this one
+  uint8_t trig_source;       // events::TriggerSource
+  uint8_t lock_reason;       // events::LockReason
+  uint8_t event_slot;        // slot in the event table (0xFF: not stored, table full)
+  uint8_t imu_st;            // self-test state: 0 not run, 1 passed, 2 failed
+  uint8_t mag_st;
+  uint8_t copy_kept;         // 1: the 24AA1025 copy was not made: it holds a locked event
+  int16_t trig_tilt_deg;     // tilt from the power-on attitude at the trigger
+  int16_t trig_rate_dps;     // horizontal rate at the trigger
+  int16_t peak_tilt_deg;     // largest tilt in the acquisition
+  uint16_t delta_v_x10;      // max |delta-V| over 150 ms from the trigger on, km/h x10
+  uint16_t clipped;          // samples with an accel axis at -32768 or 32767
+  uint16_t gps_ok;           // NMEA sentences accepted
+  uint16_t gps_incomplete;   // GPS records missing one of RMC/VTG/GGA/GSA
+  uint16_t gps_orphans;      // untimed sentences dropped (no epoch to tie them to)
+  uint16_t gps_pps;          // PPS edges seen while recording
 };
 static_assert(offsetof(OpRecord, pc_rate_div) == 12, "OPC_FREQ_AG");
 static_assert(offsetof(OpRecord, op_rate_div) == 46, "OP_FREQ_AG");
@@ -115,3 +134,4 @@ static_assert(offsetof(OpRecord, last_mpu_addr) == 92, "OP_ULT_ADR");
 static_assert(offsetof(OpRecord, crash_time) == 104, "OP_AC_HORA");
 static_assert(offsetof(OpRecord, ext_version) == 116, "OP_VAZIO");
 static_assert(sizeof(OpRecord) <= 416, "configuration area is 416 bytes");
+constexpr uint16_t kOpExtVersion = 2;

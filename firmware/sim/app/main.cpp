@@ -29,11 +29,20 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-imu", p.imu_present, "fault: MPU-9250/AK8963 absent from the bus");
   app.add_option("--gps-garbage", p.gps_garbage_fraction, "fault: fraction of UART3 bytes replaced by noise")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  bool no_pps = false;
+  app.add_flag("--no-pps", no_pps, "no GPS PPS pulse on D3 (receiver without PPS wired)");
+  std::int64_t device_serial = 1001;
+  app.add_option("--device-serial", device_serial,
+                 "serial programmed in the internal EEPROM (-1: erased, not programmed)")
+      ->check(CLI::Range(-1LL, 2147483647LL))->capture_default_str();
   app.add_option("--who-am-i", who_am_i, "MPU WHO_AM_I value")->check(CLI::Range(0, 255))->capture_default_str();
   std::vector<std::string> serial_specs;
   app.add_option("--serial", serial_specs,
                  "extra UART0 input T:TEXT (seconds, then text; \\n is a line feed), repeatable");
   CLI11_PARSE(app, argc, argv);
+  p.gps_pps = !no_pps;
+  if (device_serial < 0) p.device_serial.reset();
+  else p.device_serial = static_cast<std::uint32_t>(device_serial);
   for (const std::string& spec : serial_specs) {
     const auto colon = spec.find(':');
     bbx::rig::SerialInput in;

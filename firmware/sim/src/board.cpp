@@ -27,6 +27,7 @@ extern "C" {
 #include <sim_elf.h>
 #include <sim_io.h>
 #include <sim_irq.h>
+#include <avr_eeprom.h>
 }
 
 namespace bbx::rig {
@@ -38,6 +39,7 @@ constexpr avr_io_addr_t ucsra_addr[4] = {0xC0, 0xC8, 0xD0, 0x130};
 constexpr avr_io_addr_t ubrrl_addr[4] = {0xC4, 0xCC, 0xD4, 0x134};
 constexpr int bits_per_byte_simavr = 11;  // simavr's receiver paces one byte per 11 bit times
 constexpr int int_pin_extint = 4;         // D2 = PE4 = INT4
+constexpr int pps_pin_extint = 5;         // D3 = PE5 = INT5 (GPS PPS, firmware v2)
 
 // simavr logs through a process-wide hook; route it to stderr so stdout stays clean.
 void rig_logger(avr_t* avr, const int level, const char* format, va_list ap) {
@@ -74,7 +76,7 @@ struct Board::Impl {
   };
   struct Stimulus {
     double t_s = 0.0;
-    int uart = -1;  // -1: keypad
+    int uart = -1;  // -1: keypad, -2: GPS PPS pin (D3 = PE5)
     std::string bytes;
     double baud = 0.0;
     int millivolts = 0;
@@ -95,6 +97,7 @@ struct Board::Impl {
   avr_irq_t* spi_in = nullptr;
   avr_irq_t* int_pin = nullptr;
   avr_irq_t* adc0 = nullptr;
+  avr_irq_t* pps_pin = nullptr;
   UartFeed feed[4];
 
   std::vector<Stimulus> stimuli;  // sorted by time at run()
@@ -347,7 +350,9 @@ struct Board::Impl {
     const double t = s->now_s();
     while (s->next_stimulus < s->stimuli.size() && s->stimuli[s->next_stimulus].t_s <= t) {
       Stimulus& e = s->stimuli[s->next_stimulus++];
-      if (e.uart < 0) {
+      if (e.uart == -2) {
+        avr_raise_irq(s->pps_pin, e.millivolts != 0 ? 1u : 0u);
+      } else if (e.uart < 0) {
         avr_raise_irq(s->adc0, static_cast<std::uint32_t>(e.millivolts));
       } else {
         UartFeed& f = s->feed[e.uart];
@@ -389,6 +394,14 @@ struct Board::Impl {
     avr->vcc = avr->avcc = avr->aref = 5000;
     avr->custom.data = this;
     avr->sleep = &Impl::on_sleep;  // the default paces a sleeping core to wall-clock time
+    if (cfg.device_serial) {
+      // What a programmer writes at manufacture (firmware/README.md "Events and locking"): the
+      // serial at internal EEPROM 0x202 (little-endian), the rest of the device record erased.
+      std::uint8_t b[4];
+      for (int i = 0; i < 4; ++i) b[i] = static_cast<std::uint8_t>(*cfg.device_serial >> (8 * i));
+      avr_eeprom_desc_t d{b, 0x202, 4};
+      avr_ioctl(avr, AVR_IOCTL_EEPROM_SET, &d);
+    }
     wire();
   }
 
@@ -421,7 +434,8 @@ struct Board::Impl {
     avr_irq_t* cs1 = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('L'), 1);  // D48
     int_pin = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('E'), 4);         // D2
     adc0 = avr_io_getirq(avr, AVR_IOCTL_ADC_GETIRQ, ADC_IRQ_ADC0);          // A0
-    if (cs0 == nullptr || cs1 == nullptr || int_pin == nullptr || adc0 == nullptr)
+    pps_pin = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('E'), 5);         // D3: GPS PPS
+    if (cs0 == nullptr || cs1 == nullptr || int_pin == nullptr || adc0 == nullptr || pps_pin == nullptr)
       throw std::runtime_error("bbx-rig: simavr port L/E or ADC not found");
     avr_irq_register_notify(cs0, &Impl::on_cs0, this);
     avr_irq_register_notify(cs1, &Impl::on_cs1, this);
@@ -429,6 +443,8 @@ struct Board::Impl {
     // if the firmware ever selected the low-level mode.
     avr_extint_set_strict_lvl_trig(avr, int_pin_extint, 0);
     avr_raise_irq(int_pin, 0);
+    avr_extint_set_strict_lvl_trig(avr, pps_pin_extint, 0);
+    avr_raise_irq(pps_pin, 0);  // PPS idles low
     avr_raise_irq(adc0, 5000);  // no key pressed
   }
 };
@@ -448,6 +464,10 @@ void Board::queue_uart_input(int uart, double t_s, std::string bytes, double bau
 
 void Board::queue_keypad_mv(double t_s, int millivolts) {
   impl_->stimuli.push_back({t_s, -1, {}, 0.0, millivolts});
+}
+
+void Board::queue_pps_level(double t_s, bool high) {
+  impl_->stimuli.push_back({t_s, -2, {}, 0.0, high ? 1 : 0});
 }
 
 RunResult Board::run(const StopCondition& stop) {

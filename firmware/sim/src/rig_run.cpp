@@ -44,6 +44,7 @@ RigRun run_rig(const RigParams& p) {
   cfg.seed = out.seed;
   cfg.imu_present = p.imu_present;
   cfg.who_am_i = p.who_am_i;
+  cfg.device_serial = p.device_serial;
   Board board(cfg, signals);
   board.load_elf(p.elf_path);
 
@@ -56,6 +57,13 @@ RigRun run_rig(const RigParams& p) {
         if (u01(garbage) < p.gps_garbage_fraction) c = static_cast<char>(garbage() & 0xFFu);
     board.queue_uart_input(3, s.t_s, std::move(bytes), static_cast<double>(scenario.gps.baud));
     ++out.nmea_sentences;
+    // PPS: a 100 ms pulse at the start of every epoch with a valid fix (u-blox default: rising
+    // edge on the UTC second, only while the receiver has a fix), before that epoch's NMEA.
+    if (p.gps_pps && s.text.find("RMC,") != std::string::npos && s.text.find(",A,") != std::string::npos) {
+      board.queue_pps_level(s.t_epoch_s, true);
+      board.queue_pps_level(s.t_epoch_s + 0.1, false);
+      ++out.pps_pulses;
+    }
   }
   for (const auto& e : sim.events()) {
     if (e.kind == bbx::sim::EventKind::serial) {
@@ -116,6 +124,7 @@ std::string rig_report_json(const RigParams& p, const RigRun& r) {
   j["seed"] = r.seed;
   j["imu_present"] = p.imu_present;
   j["gps_garbage_fraction"] = p.gps_garbage_fraction;
+  j["gps_pps"] = p.gps_pps;
   nlohmann::ordered_json extra = nlohmann::ordered_json::array();
   for (const SerialInput& in : p.extra_serial) extra.push_back({{"t_s", in.t_s}, {"text", in.text}});
   j["extra_serial"] = extra;
@@ -164,7 +173,7 @@ std::string rig_report_json(const RigParams& p, const RigRun& r) {
                    {"uart0_tx_bytes", c.uart0_tx_bytes},
                    {"uart_baud_mismatch_bytes", c.uart_baud_mismatch_bytes},
                    {"signal_timing_mismatches", r.signal_timing_mismatches},
-                   {"nmea_sentences", r.nmea_sentences},
+                   {"nmea_sentences", r.nmea_sentences}, {"pps_pulses", r.pps_pulses},
                    {"scenario_events", r.scenario_events}};
   return j.dump(2) + "\n";
 }

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct BoardConfig {
   std::uint64_t seed = 1;                   ///< SRAM power-up contents
   std::uint8_t who_am_i = 0x71;             ///< MPU-9250 WHO_AM_I (0x73 for the thesis's part)
   bool imu_present = true;                  ///< false: nothing answers at 0x68 / 0x0C
+  /// Device serial programmed into the internal EEPROM (firmware v2 device record); none: erased
+  std::optional<std::uint32_t> device_serial = 1001;
   double eeprom_write_cycle_s = 5e-3;       ///< 24AA1025 T_WC (datasheet maximum)
   int simavr_log_level = 2;                 ///< simavr LOG_ERROR; its messages go to stderr
 };
@@ -87,6 +90,8 @@ class Board {
   void queue_uart_input(int uart, double t_s, std::string bytes, double baud);
   /// Keypad: A0 voltage from t_s on (millivolts).
   void queue_keypad_mv(double t_s, int millivolts);
+  /// GPS receiver PPS output on D3 (PE5 = INT5): level from t_s on.
+  void queue_pps_level(double t_s, bool high);
 
   RunResult run(const StopCondition& stop);
 

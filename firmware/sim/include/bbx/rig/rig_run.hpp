@@ -29,6 +29,8 @@ struct RigParams {
   std::string marker_line = "#[end]#";  ///< stop after this UART0 line (docs/dump-format.md)
   bool imu_present = true;              ///< fault: nothing answers at 0x68 / 0x0C
   double gps_garbage_fraction = 0.0;    ///< fault: fraction of UART3 bytes replaced by noise
+  bool gps_pps = true;                  ///< GPS PPS pulse on D3 at every epoch with a fix
+  std::optional<std::uint32_t> device_serial = 1001;  ///< serial in the internal EEPROM (none: erased)
   std::uint8_t who_am_i = 0x71;         ///< MPU-9250 WHO_AM_I the board reports
   /// Duty figures cover the acquisition: between these firmware console lines (firmware/README.md).
   std::string duty_begin_prefix = "#I acquisition started";
@@ -44,6 +46,7 @@ struct RigRun {
   double scenario_duration_s = 0.0;
   std::uint64_t signal_timing_mismatches = 0;
   std::uint64_t nmea_sentences = 0;
+  std::uint64_t pps_pulses = 0;
   std::uint64_t scenario_events = 0;
   std::string uart0;  ///< every byte the firmware sent on UART0
   std::vector<LatchedMpu> mpu_log;  ///< every MPU data-ready tick (if keep_latch_log)
