@@ -31,6 +31,8 @@ constexpr int16_t kInvalid = -32768;  // "no valid value" in a record (see READM
 // outputs in 16-bit mode (+-32760); the reading it would repeat is the previous record's.
 constexpr int16_t kMagNotNew = -32767;
 constexpr uint8_t kImuAttempts = 5;
+constexpr int16_t kClipCounts = 32112;  // 98 % of full scale
+inline int16_t abs16(int16_t v) { return v == -32768 ? 32767 : (v < 0 ? int16_t(-v) : v); }
 
 void init_record() {
   memset(&op, 0, sizeof op);
@@ -200,15 +202,19 @@ class DeltaV {
   void add(const int16_t a[3]) {
     for (uint8_t k = 0; k < 3; ++k) {
       const int16_t d = int16_t(constrain(int32_t(a[k]) - a0_[k], -32767L, 32767L));
-      sum_[k] += d - win_[i_][k];
+      sum_[k] += int32_t(d) - int32_t(win_[i_][k]);  // AVR int is 16 bits
       win_[i_][k] = d;
     }
     i_ = uint8_t((i_ + 1) % kN);
   }
-  uint16_t magnitude_x10() const {
-    // counts * (9.80665 / 2048) m/s^2 * 0.01 s * 3.6 km/h per m/s * 10
+  // Squared window sum (counts^2): cheap enough per sample; the root is taken once.
+  float magnitude2() const {
     const float x = float(sum_[0]), y = float(sum_[1]), z = float(sum_[2]);
-    const float v = sqrtf(x * x + y * y + z * z) * (9.80665f / 2048.0f * 0.01f * 3.6f * 10.0f);
+    return x * x + y * y + z * z;
+  }
+  static uint16_t to_kmh_x10(float m2) {
+    // counts * (9.80665 / 2048) m/s^2 * 0.01 s * 3.6 km/h per m/s * 10
+    const float v = sqrtf(m2) * (9.80665f / 2048.0f * 0.01f * 3.6f * 10.0f);
     return v > 65535.0f ? 65535 : uint16_t(v + 0.5f);
   }
 
@@ -251,7 +257,7 @@ void record_event() {
   out.println();
 }
 
-inline int16_t abs16(int16_t v) { return v == -32768 ? 32767 : (v < 0 ? int16_t(-v) : v); }
+
 
 void write_config_area() { sram::write(kCfgAreaStart, reinterpret_cast<const uint8_t*>(&op), sizeof op); }
 
@@ -437,6 +443,7 @@ void run() {
     rollover::begin(acc0, gyr0);
     DeltaV dv;
     dv.begin(acc0);
+    float dv_max2 = 0;
     const int16_t lim_g = int16_t(int32_t(settings.lim_gyro_dps) * 164 / 10);  // 16.4 LSB/dps
     console::info(F("acquisition started"));
     console::flush();
@@ -492,13 +499,18 @@ void run() {
       if (imu_ok) {
         roll = rollover::update(&rec[0], &rec[3]);
         dv.add(&rec[0]);
+        // Near full scale (>= 98 %): the MPU's DLPF follows the ADC, so a clipped pulse is
+        // smoothed to just below the rail (the rig's model and the silicon alike).
         for (uint8_t k = 0; k < 3; ++k)
-          if (rec[k] == -32768 || rec[k] == 32767) {
+          if (abs16(rec[k]) >= kClipCounts) {
             if (op.clipped < 0xFFFF) ++op.clipped;
             break;
           }
       }
-      if (triggered && dv.magnitude_x10() > op.delta_v_x10) op.delta_v_x10 = dv.magnitude_x10();
+      if (triggered) {
+        const float m2 = dv.magnitude2();
+        if (m2 > dv_max2) dv_max2 = m2;
+      }
       if (!triggered && imu_ok) {  // a saturated -32768 from a good read still counts
         uint8_t axes = 0;
         for (uint8_t k = 0; k < 3; ++k) {
@@ -510,7 +522,7 @@ void run() {
           op.trig_source = axes ? events::kSrcThreshold : events::kSrcRollover;
           op.trig_tilt_deg = int16_t(rollover::tilt_deg() + 0.5f);
           op.trig_rate_dps = int16_t(rollover::rate_dps() + 0.5f);
-          op.delta_v_x10 = dv.magnitude_x10();
+          dv_max2 = dv.magnitude2();
           post_left = settings.post_trigger;
           op.crashed = kCodeYes;
           op.trig_mpu_addr = addr;
@@ -551,6 +563,7 @@ void run() {
     }
     gps::end_recording(op.last_mpu_addr);
     op.peak_tilt_deg = int16_t(rollover::peak_tilt_deg() + 0.5f);
+    op.delta_v_x10 = DeltaV::to_kmh_x10(dv_max2);
     op.samples_written = written;
     op.first_mpu_addr = written >= kMpuRecords ? addr : kMpuAreaStart;
     op.mean_sample_us = duty_n ? uint16_t(duty_sum_us / duty_n) : 0;

@@ -121,7 +121,7 @@ struct OpRecord {
   int16_t trig_rate_dps;     // horizontal rate at the trigger
   int16_t peak_tilt_deg;     // largest tilt in the acquisition
   uint16_t delta_v_x10;      // max |delta-V| over 150 ms from the trigger on, km/h x10
-  uint16_t clipped;          // samples with an accel axis at -32768 or 32767
+  uint16_t clipped;          // samples with an accel axis at >= 98 % of full scale
   uint16_t gps_ok;           // NMEA sentences accepted
   uint16_t gps_incomplete;   // GPS records missing one of RMC/VTG/GGA/GSA
   uint16_t gps_orphans;      // untimed sentences dropped (no epoch to tie them to)

@@ -73,6 +73,8 @@ bool update(const int16_t acc[3], const int16_t gyro[3]) {
   if (c > 1.0f) c = 1.0f;
   if (c < -1.0f) c = -1.0f;
   bool over = false;
+  // After the trigger only the peak tilt is kept: every 4th sample is enough.
+  if (g_hold >= kHoldSamples && (g_count & 3) != 0) return false;
   if (c < kCosTiltMin) {  // tilted more than kTiltMinDeg: the threshold line applies
     g_tilt = acosf(c) * (180.0f / 3.14159265f);
     if (g_tilt > g_peak) g_peak = g_tilt;
@@ -84,7 +86,8 @@ bool update(const int16_t acc[3], const int16_t gyro[3]) {
   } else {
     g_tilt = g_rate = 0.0f;  // below kTiltMinDeg: reported as 0 (not computed)
   }
-  g_hold = over ? uint8_t(g_hold < 255 ? g_hold + 1 : 255) : 0;
+  if (g_hold >= kHoldSamples) return false;  // fired once: stays fired
+  g_hold = over ? uint8_t(g_hold + 1) : 0;
   return g_hold == kHoldSamples;
 }
 
