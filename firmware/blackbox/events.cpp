@@ -12,6 +12,7 @@ namespace {
 constexpr uint16_t kEntries = kDeviceEeprom + 32;
 static_assert(sizeof(DeviceRecord) <= 32, "device record slot");
 static_assert(kDeviceEeprom >= 0x10C, "after the factory record");
+static_assert(sizeof(EventEntry) == 38, "README: 38-byte entries");
 
 void* entry_addr(uint8_t slot) { return reinterpret_cast<void*>(kEntries + uint16_t(slot) * sizeof(EventEntry)); }
 void save_device() { eeprom_update_block(&device, reinterpret_cast<void*>(kDeviceEeprom), sizeof device); }

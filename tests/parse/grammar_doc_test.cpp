@@ -84,6 +84,13 @@ TEST(GrammarDoc, ImuHeaderTable) { expect_same("m_header", bbx::parse::imu_heade
 TEST(GrammarDoc, ImuRecordTable) { expect_same("m_record", bbx::parse::imu_record_fields); }
 TEST(GrammarDoc, GpsHeaderTable) { expect_same("g_header", bbx::parse::gps_header_fields); }
 TEST(GrammarDoc, GpsRecordTable) { expect_same("g_record", bbx::parse::gps_record_fields); }
+// Format 2 (docs/dump-format.md section 13).
+TEST(GrammarDoc, PowerOnV2Table) { expect_same("l_v2", bbx::parse::poweron_fields_v2); }
+TEST(GrammarDoc, ImuHeaderV2Table) { expect_same("m_header_v2", bbx::parse::imu_header_fields_v2); }
+TEST(GrammarDoc, GpsRecordV2Table) { expect_same("g_record_v2", bbx::parse::gps_record_fields_v2); }
+TEST(GrammarDoc, HealthTable) { expect_same("h", bbx::parse::health_fields); }
+TEST(GrammarDoc, EventHeaderTable) { expect_same("e_header", bbx::parse::event_header_fields); }
+TEST(GrammarDoc, EventRecordTable) { expect_same("e_record", bbx::parse::event_record_fields); }
 
 TEST(GrammarDoc, EveryDefsHFieldHasAPlace) {
   // Thesis Appendix B.1: every stored CF_*/CFG_* (lines 120-227), OP_*/OPC_* (53-109) and
