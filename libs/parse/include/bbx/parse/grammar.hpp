@@ -376,6 +376,20 @@ inline constexpr std::array<FieldSpec, 11> event_record_fields{{
     {"date", FieldType::token, 6, "-", "-", "GPS date of the last epoch before the trigger (ddmmyy, `-` none)"},
     {"utc_time", FieldType::token, 10, "-", "-", "GPS time of that epoch (hhmmss.ss, `-` none)"},
 }};
+/// Table `a` followed by table `b` (a format-2 section = its version-1 table + the additions).
+template <std::size_t A, std::size_t B>
+[[nodiscard]] constexpr std::array<FieldSpec, A + B> concat_fields(const std::array<FieldSpec, A>& a,
+                                                                   const std::array<FieldSpec, B>& b) {
+  std::array<FieldSpec, A + B> out{};
+  for (std::size_t i = 0; i < A; ++i) out[i] = a[i];
+  for (std::size_t i = 0; i < B; ++i) out[A + i] = b[i];
+  return out;
+}
+/// Whole format-2 tables of the sections that grew.
+inline constexpr auto poweron_fields_format2 = concat_fields(poweron_fields, poweron_fields_v2);
+inline constexpr auto imu_header_fields_format2 = concat_fields(imu_header_fields, imu_header_fields_v2);
+inline constexpr auto gps_record_fields_format2 = concat_fields(gps_record_fields, gps_record_fields_v2);
+
 /// Format-2 g record `sentences` bits.
 inline constexpr unsigned gps_sentence_rmc = 1, gps_sentence_vtg = 2, gps_sentence_gga = 4, gps_sentence_gsa = 8,
                           gps_sentence_pps = 16;
