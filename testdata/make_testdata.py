@@ -226,7 +226,7 @@ def main():
     nul = nul.replace(line, line[:5] + b"\x00\x00" + line[7:], 1)
     write_bytes(c + "nul-bytes.txt", nul)
     bv = list(small)
-    bv[1] = "#[bbx 2]#"
+    bv[1] = "#[bbx 9]#"  # format 2 exists since firmware 2: 9 is unsupported
     write(c + "bad-version.txt", bv)
     write(c + "no-end-marker.txt", small[:-1])
     write(c + "duplicate-line.txt", small[:s1 + 1] + [small[s1]] + small[s1 + 1:])

@@ -3,6 +3,7 @@ add_library(bbx_parse
   src/crc16.cpp
   src/diagnostic.cpp
   src/dump_parser.cpp
+  src/format2.cpp
   src/dump_writer.cpp
   src/export.cpp
   src/gps_decode.cpp

@@ -19,6 +19,7 @@
 #include <sys/mman.h>
 #endif
 
+#include "format2.hpp"
 #include "gps_decode.hpp"
 #include "lex.hpp"
 #include "ring.hpp"
@@ -81,6 +82,8 @@ class Parser {
     r_.poweron.spec = poweron_fields;
     r_.imu.header.spec = imu_header_fields;
     r_.gps.header.spec = gps_header_fields;
+    r_.health.spec = health_fields;
+    r_.events.header.spec = event_header_fields;
     std::size_t pos = 0;
     std::size_t no = 0;
     while (pos < in_.size()) {
@@ -113,6 +116,7 @@ class Parser {
     }
     if (seen_[sidx(SectionId::m)]) finish_imu();
     if (seen_[sidx(SectionId::g)]) finish_gps();
+    if (seen_[sidx(SectionId::e)]) detail::finish_events(r_.events, diag_fn(SectionId::e));
     cross_checks();
     r_.is_dump = version_seen_ || std::any_of(seen_.begin(), seen_.end(), [](bool b) { return b; });
     if (!r_.is_dump) {
@@ -150,6 +154,8 @@ class Parser {
       case SectionId::l: return r_.poweron;
       case SectionId::m: return r_.imu.header;
       case SectionId::g: return r_.gps.header;
+      case SectionId::h: return r_.health;
+      case SectionId::e: return r_.events.header;
     }
     return r_.factory;
   }
@@ -259,14 +265,14 @@ class Parser {
                        dump_format_version, dump_format_version));
       return;
     }
-    if (v != dump_format_version) {
+    if (v < dump_format_version || v > dump_format_latest) {
       diag(Severity::error, DiagKind::bad_version, no, "", "",
            fmt::format("unsupported format version {}; parsed as version {}", v,
                        dump_format_version));
       r_.format_version = v > 0 && v < 1000000 ? static_cast<int>(v) : -1;
       return;
     }
-    r_.format_version = dump_format_version;
+    r_.format_version = static_cast<int>(v);
   }
 
   void open_section(SectionId s, std::size_t no) {
@@ -302,6 +308,7 @@ class Parser {
     seen_line_[sidx(s)] = no;
     c.present = true;
     NamedRecord& rec = named(s);
+    rec.spec = named_fields(s, version2() ? 2 : 1);  // format 2 appends fields (dump-format 13)
     rec.present = true;
     rec.begin_line = no;
     rec.values.assign(rec.spec.size(), std::nullopt);
@@ -415,8 +422,16 @@ class Parser {
     const bool checked = crc.status == CrcStatus::ok;
     const std::string_view p = crc.payload;
     bool ok = false;
-    if (s == SectionId::f || s == SectionId::l || (!p.empty() && is_lower(p[0]))) {
+    if (s == SectionId::f || s == SectionId::l || s == SectionId::h ||
+        (!p.empty() && is_lower(p[0]))) {
       ok = named_field(s, p, no, checked);
+    } else if (s == SectionId::e) {
+      ok = detail::decode_event_record(p, no, diag_fn(SectionId::e), r_.events.records.emplace_back());
+      if (ok) {
+        note_record_order(SectionId::e, no);
+      } else {
+        r_.events.records.pop_back();
+      }
     } else if (s == SectionId::m) {
       ok = imu_record(p, no, checked);
     } else {
@@ -612,7 +627,7 @@ class Parser {
   bool imu_record(std::string_view p, std::size_t no, bool checked) {
     std::array<std::int64_t, 11> fast{};
     if (imu_fast(p, in_.data() + in_.size(), fast)) {
-      if (header_fields_seen_ < imu_header_fields.size() || records_seen_ == 0) {
+      if (header_fields_seen_ < r_.imu.header.spec.size() || records_seen_ == 0) {
         note_record_order(SectionId::m, no);
       } else {
         ++records_seen_;
@@ -655,8 +670,19 @@ class Parser {
   }
 
   bool gps_record(std::string_view p, std::size_t no, bool checked) {
-    std::array<std::string_view, gps_record_fields.size()> tok;
-    if (!split_tokens(p, tok, SectionId::g, no)) return false;
+    std::array<std::string_view, gps_record_fields_format2.size()> tok2;
+    std::span<std::string_view> tok(tok2.data(), gps_record_fields.size());
+    GpsStamps stamps;
+    if (version2()) {
+      if (!split_tokens(p, tok2, SectionId::g, no)) return false;
+      if (!detail::decode_gps_stamps(std::span<const std::string_view>(tok2).subspan(gps_record_fields.size()),
+                                     no, diag_fn(SectionId::g), stamps))
+        return false;
+    } else {
+      std::array<std::string_view, gps_record_fields.size()> tok1;
+      if (!split_tokens(p, tok1, SectionId::g, no)) return false;
+      std::copy(tok1.begin(), tok1.end(), tok2.begin());
+    }
     std::array<std::int64_t, gps_first_text_field> v{};
     for (std::size_t k = 0; k < gps_first_text_field; ++k) {
       const FieldSpec& f = gps_record_fields[k];
@@ -690,8 +716,11 @@ class Parser {
     }
     r.line = no;
     r.flags = checked ? 0u : static_cast<std::uint32_t>(flag_no_checksum);
+    if (version2()) r.stamps = stamps;
     return true;
   }
+
+  bool version2() const { return r_.format_version >= 2; }
 
   // Ring geometry from a header (m or g); reports inconsistencies. nullopt if unusable.
   std::optional<RingGeometry> ring_from_header(const NamedRecord& h, SectionId s,
@@ -854,6 +883,7 @@ class Parser {
       }
       s.flags = flags;
     }
+    if (version2()) detail::apply_mag_not_new(imu_);
     L.samples = std::move(imu_);
     imu_trigger_pos_ = trigger_pos;
   }
@@ -955,8 +985,8 @@ class Parser {
   std::size_t dup_lines_ = 0;
   char unknown_ = 0;
   std::size_t open_line_ = 0;
-  std::array<bool, 4> seen_{};
-  std::array<std::size_t, 4> seen_line_{};
+  std::array<bool, all_sections.size()> seen_{};
+  std::array<std::size_t, all_sections.size()> seen_line_{};
   long long last_field_ = -1;
   std::size_t header_fields_seen_ = 0;
   std::size_t records_seen_ = 0;

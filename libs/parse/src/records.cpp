@@ -49,6 +49,8 @@ const SectionCount& Counts::of(SectionId s) const {
     case SectionId::l: return l;
     case SectionId::m: return m;
     case SectionId::g: return g;
+    case SectionId::h: return h;
+    case SectionId::e: return e;
   }
   return f;
 }

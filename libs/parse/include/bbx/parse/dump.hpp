@@ -32,7 +32,7 @@ struct Counts {
   std::size_t structural = 0;
   std::size_t console = 0;
   std::size_t unknown = 0;
-  SectionCount f, l, m, g;
+  SectionCount f, l, m, g, h, e;
   [[nodiscard]] const SectionCount& of(SectionId s) const;
   [[nodiscard]] SectionCount& of(SectionId s);
 };
@@ -49,6 +49,8 @@ struct ParseResult {
   NamedRecord poweron;                 ///< section l (poweron_fields)
   ImuLog imu;                          ///< section m
   GpsLog gps;                          ///< section g
+  NamedRecord health;                  ///< section h (format 2, health_fields)
+  EventLog events;                     ///< section e (format 2)
   Counts counts;
   std::vector<Diagnostic> diagnostics; ///< in input order (whole-input ones last)
 

@@ -24,16 +24,18 @@ struct FieldSpec {
   std::string_view meaning;
 };
 
-/// Sections of a dump (thesis Table 3.3 letters).
-enum class SectionId { f, l, m, g };
-inline constexpr std::array<SectionId, 4> all_sections{SectionId::f, SectionId::l, SectionId::m,
-                                                       SectionId::g};
+/// Sections of a dump (thesis Table 3.3 letters; h and e: format 2, docs/dump-format.md 13).
+enum class SectionId { f, l, m, g, h, e };
+inline constexpr std::array<SectionId, 6> all_sections{SectionId::f, SectionId::l, SectionId::m,
+                                                       SectionId::g, SectionId::h, SectionId::e};
 [[nodiscard]] constexpr char section_letter(SectionId s) {
   switch (s) {
     case SectionId::f: return 'f';
     case SectionId::l: return 'l';
     case SectionId::m: return 'm';
     case SectionId::g: return 'g';
+    case SectionId::h: return 'h';
+    case SectionId::e: return 'e';
   }
   return '?';
 }
@@ -43,6 +45,8 @@ inline constexpr std::array<SectionId, 4> all_sections{SectionId::f, SectionId::
     case 'l': return SectionId::l;
     case 'm': return SectionId::m;
     case 'g': return SectionId::g;
+    case 'h': return SectionId::h;
+    case 'e': return SectionId::e;
     default: return std::nullopt;
   }
 }
@@ -396,13 +400,18 @@ inline constexpr unsigned gps_sentence_rmc = 1, gps_sentence_vtg = 2, gps_senten
 /// Format-2 magnetometer marker: hx = hy = hz = this value means "reading not new".
 inline constexpr std::int16_t mag_not_new_raw = -32767;
 
-/// Named-field table of a section (f, l) or of a section's header (m, g).
-[[nodiscard]] constexpr std::span<const FieldSpec> named_fields(SectionId s) {
+/// Named-field table of a section (f, l, h) or of a section's header (m, g, e) in format
+/// `version` (1 or 2; h and e exist in format 2 only, their tables are returned for any version).
+[[nodiscard]] constexpr std::span<const FieldSpec> named_fields(SectionId s, int version = 1) {
   switch (s) {
     case SectionId::f: return factory_fields;
-    case SectionId::l: return poweron_fields;
-    case SectionId::m: return imu_header_fields;
+    case SectionId::l: return version >= 2 ? std::span<const FieldSpec>(poweron_fields_format2)
+                                           : std::span<const FieldSpec>(poweron_fields);
+    case SectionId::m: return version >= 2 ? std::span<const FieldSpec>(imu_header_fields_format2)
+                                           : std::span<const FieldSpec>(imu_header_fields);
     case SectionId::g: return gps_header_fields;
+    case SectionId::h: return health_fields;
+    case SectionId::e: return event_header_fields;
   }
   return {};
 }

@@ -66,6 +66,15 @@ struct ImuLog {
   bool chronological = false;                  ///< false: ring unusable, samples in address order
 };
 
+/// Format-2 timing stamps of a GPS record (docs/dump-format.md 13.4); sample numbers count from
+/// 0 at the acquisition start (the m header's first_sample_number maps them to positions).
+struct GpsStamps {
+  unsigned sentences = 0;                      ///< gps_sentence_* bits
+  std::optional<std::int64_t> rmc_sample, vtg_sample, gga_sample, gsa_sample;
+  std::optional<std::int64_t> pps_sample;      ///< sample whose data-ready edge preceded the PPS
+  std::optional<std::int64_t> pps_offset_us;   ///< that edge to the PPS edge
+};
+
 /// One GPS message (gps_dados, B.1 lines 321-340) with its decoded values.
 struct GpsRecord {
   std::uint32_t index = 0;
@@ -87,8 +96,31 @@ struct GpsRecord {
   std::optional<double> t_s;                   ///< time of mpu_address on the IMU time base
   std::uint32_t flags = 0;                     ///< SampleFlag bits (gap, duplicate, no checksum)
   std::size_t line = 0;
+  std::optional<GpsStamps> stamps;             ///< format 2 only
   /// Raw text of a g_record field by name ("" if not a text field).
   [[nodiscard]] std::string_view raw(std::string_view name) const;
+};
+
+/// One row of the format-2 event table (section e, event_record_fields).
+struct EventRecord {
+  std::uint32_t slot = 0;
+  std::uint32_t number = 0;
+  unsigned trigger_source = 0;   ///< 1 threshold, 2 rollover
+  unsigned lock_reason = 0;      ///< 0 not locked, 1 delta-V, 2 rollover
+  double delta_v_kmh = 0.0;      ///< lower bound if clipped_samples > 0
+  int peak_tilt_deg = 0;
+  std::uint32_t clipped_samples = 0;
+  std::uint32_t samples_written = 0;
+  std::uint32_t trigger_sample = 0;
+  std::string date;              ///< "" for `-`
+  std::string utc_time;          ///< "" for `-`
+  std::size_t line = 0;
+  [[nodiscard]] bool locked() const { return lock_reason != 0; }
+};
+
+struct EventLog {
+  NamedRecord header;                          ///< e header fields (event_header_fields)
+  std::vector<EventRecord> records;            ///< in slot order
 };
 
 struct GpsLog {
