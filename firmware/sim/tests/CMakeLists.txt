@@ -32,7 +32,7 @@ endif()
 # End to end with the real firmware (label e2e): make -C firmware into the build tree.
 if(TARGET bbx_firmware_elf AND TARGET bbx::rig_scenario AND TARGET bbx::parse)
   set(fw_dir ${CMAKE_BINARY_DIR}/firmware-avr)
-  add_executable(bbx_rig_e2e_tests test_e2e.cpp)
+  add_executable(bbx_rig_e2e_tests test_e2e.cpp test_e2e_format2.cpp)
   add_dependencies(bbx_rig_e2e_tests bbx_firmware_elf)
   target_compile_definitions(bbx_rig_e2e_tests PRIVATE
     BBX_FIRMWARE_ELF="${fw_dir}/blackbox.elf"

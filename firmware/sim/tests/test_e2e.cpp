@@ -188,8 +188,8 @@ INSTANTIATE_TEST_SUITE_P(
                       CommittedDump{"simulation_2", 0, false}, CommittedDump{"city_drive_frontal_crash", 0, true},
                       CommittedDump{"side_impact", 0, true},
                       // The rollover's pulse (about 2.7 g, 15 km/h in 250 ms) and roll rate stay below the
-                      // Defs.h thresholds: no trigger; the scenario's end is a user stop (x).
-                      CommittedDump{"rollover", 0, false}),
+                      // Defs.h thresholds; firmware 2's rollover sensor triggers (test_e2e_format2.cpp).
+                      CommittedDump{"rollover", 0, true}),
     [](const ::testing::TestParamInfo<CommittedDump>& i) { return std::string(i.param.name); });
 
 #if defined(BBX_CALIB_EXE) && defined(BBX_FUSE_EXE)
@@ -287,6 +287,10 @@ TEST(E2eFaults, ImuAbsentIsReportedAndTheDumpStillFollows) {
   EXPECT_EQ(f.parsed.error_count(), 0u);
   EXPECT_TRUE(f.parsed.imu.samples.empty());
   EXPECT_GT(f.run.counters.i2c_address_nacks, 0u);
+  // Format 2: the health section says why (issue 14 acceptance 5).
+  ASSERT_TRUE(f.parsed.health.present);
+  EXPECT_EQ(f.parsed.health.integer("samples_written"), 0);
+  EXPECT_EQ(f.parsed.health.integer("stop_reason"), 4);  // IMU lost
 }
 
 TEST(E2eFaults, MagnetometerOverflowIsFlaggedInTheData) {
@@ -300,6 +304,8 @@ TEST(E2eFaults, MagnetometerOverflowIsFlaggedInTheData) {
     if ((s.flags & bbx::parse::flag_mag_overflow) != 0) ++flagged;
   EXPECT_GT(flagged, f.parsed.imu.samples.size() / 2);  // the magnet is there the whole run
   EXPECT_TRUE(f.parsed.imu.trigger_sample.has_value());  // recording went on
+  ASSERT_TRUE(f.parsed.health.present);
+  EXPECT_EQ(f.parsed.health.integer("mag_overflow"), static_cast<std::int64_t>(flagged));
 }
 
 TEST(E2eFaults, GpsGarbageIsRejectedAndRecordingGoesOn) {
@@ -307,9 +313,19 @@ TEST(E2eFaults, GpsGarbageIsRejectedAndRecordingGoesOn) {
   EXPECT_EQ(f.run.run.reason, StopReason::marker);
   EXPECT_TRUE(has_line(f.run.uart0, "#W GPS: rejected NMEA sentences"));
   EXPECT_EQ(f.parsed.error_count(), 0u);
-  EXPECT_TRUE(f.parsed.gps.records.empty());  // 5 % of bytes: nearly every sentence is broken
   EXPECT_EQ(f.parsed.imu.missing_samples, 0u);
   EXPECT_TRUE(f.parsed.imu.trigger_sample.has_value());
+  // 5 % of bytes: nearly every sentence is broken; the few that pass make (incomplete) records.
+  ASSERT_TRUE(f.parsed.health.present);
+  const auto bad = f.parsed.health.integer("gps_sentences_bad");
+  const auto ok = f.parsed.health.integer("gps_sentences_ok");
+  ASSERT_TRUE(bad && ok);
+  EXPECT_GT(*bad, 3 * *ok);
+  EXPECT_EQ(f.parsed.health.integer("gps_records"), static_cast<std::int64_t>(f.parsed.gps.records.size()));
+  for (const auto& r : f.parsed.gps.records) {
+    ASSERT_TRUE(r.stamps.has_value());
+    EXPECT_NE(r.stamps->sentences & 15u, 15u) << "a complete epoch through 5 % byte noise is unlikely";
+  }
 }
 
 }  // namespace
