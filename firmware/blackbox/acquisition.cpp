@@ -58,6 +58,7 @@ void init_record() {
   op.serial = events::device.serial;
   op.event_counter = events::device.event_counter;
   op.event_slot = 0xFF;
+  op.rollover_on = settings.rollover ? 1 : 0;
   op.post_trigger = settings.post_trigger;
   op.gps_next_addr = kGpsAreaStart;
   op.reset_cause = GPIOR0;  // MCUSR saved at boot (blackbox.ino)
@@ -333,7 +334,9 @@ void print_settings() {
   out.print(F(" E="));
   out.print(settings.ee_copy);
   out.print(F(" D="));
-  out.println(settings.dlpf);
+  out.print(settings.dlpf);
+  out.print(F(" R="));
+  out.println(settings.rollover ? 1 : 0);
 }
 
 bool copy_to_eeprom() {
@@ -497,7 +500,7 @@ void run() {
       sram::write(addr, reinterpret_cast<const uint8_t*>(rec), kMpuRecordBytes);  // AVR = little-endian
       bool roll = false;
       if (imu_ok) {
-        roll = rollover::update(&rec[0], &rec[3]);
+        roll = rollover::update(&rec[0], &rec[3]) && settings.rollover;
         dv.add(&rec[0]);
         // Near full scale (>= 98 %): the MPU's DLPF follows the ADC, so a clipped pulse is
         // smoothed to just below the rail (the rig's model and the silicon alike).

@@ -16,6 +16,7 @@ struct Settings {
   bool stop_when_full = false;    // M1: stop when all 12,720 slots are used (thesis); M0: ring
   uint8_t ee_copy = 1;            // E0 never, E1 after a crash (default), E2 after every acquisition
   uint8_t dlpf = kOpDlpf;         // D<n>: operation DLPF code for gyro and accel
+  bool rollover = true;           // R1: rollover trigger on (default); R0 off (bench handling)
 };
 extern Settings settings;
 extern OpRecord op;  // record of the last acquisition (also in SRAM at 0x37E60)

@@ -173,6 +173,9 @@ void loop() {
       case console::Kind::set_dlpf:
         set_value(F("D"), e.arg, 0, 6, [](int32_t v) { acq::settings.dlpf = uint8_t(v); });
         break;
+      case console::Kind::set_rollover:
+        set_value(F("R"), e.arg, 0, 1, [](int32_t v) { acq::settings.rollover = v == 1; });
+        break;
       case console::Kind::status: modes::run_test(17); break;
       case console::Kind::button:
         if (e.arg == console::kBtnUp) ++g_selected;

@@ -114,6 +114,7 @@ bool parse_line(Event* e) {
       case 'M': e->kind = Kind::set_ring_mode; break;
       case 'E': e->kind = Kind::set_eeprom_copy; break;
       case 'D': e->kind = Kind::set_dlpf; break;
+      case 'R': e->kind = Kind::set_rollover; break;
       default: break;
     }
   }

@@ -37,6 +37,7 @@ enum class Kind : uint8_t {
   set_ring_mode,        // M<0|1>
   set_eeprom_copy,      // E<0|1|2>
   set_dlpf,             // D<0..6>
+  set_rollover,         // R<0|1>: rollover trigger off / on (firmware 2)
   status,               // ?  (prints the settings and health counters)
   unknown,
 };

@@ -289,8 +289,8 @@ void poweron_section(const OpRecord& op) {
   field_u(F("event_number"), op.event_number);
   field_u(F("event_counter"), op.event_counter);
   field_u(F("trigger_source"), op.trig_source);
-  field_u(F("trigger_rollover_tilt_deg"), uint16_t(rollover::kTiltCriticalDeg));
-  field_u(F("trigger_rollover_rate_dps"), uint16_t(rollover::kRate0Dps));
+  field_u(F("trigger_rollover_tilt_deg"), op.rollover_on ? uint16_t(rollover::kTiltCriticalDeg) : 0);
+  field_u(F("trigger_rollover_rate_dps"), op.rollover_on ? uint16_t(rollover::kRate0Dps) : 0);
   field_i(F("trigger_tilt_deg"), op.trig_tilt_deg);
   field_i(F("trigger_tilt_rate_dps"), op.trig_rate_dps);
   field_i(F("peak_tilt_deg"), op.peak_tilt_deg);

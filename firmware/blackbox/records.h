@@ -126,6 +126,7 @@ struct OpRecord {
   uint16_t gps_incomplete;   // GPS records missing one of RMC/VTG/GGA/GSA
   uint16_t gps_orphans;      // untimed sentences dropped (no epoch to tie them to)
   uint16_t gps_pps;          // PPS edges seen while recording
+  uint8_t rollover_on;       // rollover trigger enabled (R1)
 };
 static_assert(offsetof(OpRecord, pc_rate_div) == 12, "OPC_FREQ_AG");
 static_assert(offsetof(OpRecord, op_rate_div) == 46, "OP_FREQ_AG");

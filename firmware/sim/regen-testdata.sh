@@ -22,7 +22,7 @@ table() {
 e2e_short_crash|firmware/sim/tests/scenarios/e2e_short_crash.json|
 factory_calibration|testdata/scenarios/factory_calibration.json|
 simulation_1|testdata/scenarios/simulation_1.json|--serial 0.2:M1\\n
-simulation_2|testdata/scenarios/simulation_2.json|--serial 91:x
+simulation_2|testdata/scenarios/simulation_2.json|--serial 0.2:R0\\n --serial 91:x
 city_drive_frontal_crash|testdata/scenarios/city_drive_frontal_crash.json|
 side_impact|testdata/scenarios/side_impact.json|
 rollover|testdata/scenarios/rollover.json|--serial 27:x
