@@ -284,9 +284,9 @@ TEST(MagNotNew, FlaggedSamplesMatchTheHealthCounter) {
   ASSERT_EQ(parsed.error_count(), 0u);
   std::size_t flagged = 0;
   for (const auto& s : parsed.imu.samples) {
-    if ((s.flags & bbx::parse::flag_mag_not_ready) == 0) continue;
+    if ((s.flags & bbx::imu::flag_mag_not_ready) == 0) continue;
     ++flagged;
-    EXPECT_EQ(s.flags & bbx::parse::flag_mag_overflow, 0u);
+    EXPECT_EQ(s.flags & bbx::imu::flag_mag_overflow, 0u);
   }
   EXPECT_GT(flagged, 0u);
   EXPECT_EQ(parsed.health.integer("mag_not_ready"), static_cast<std::int64_t>(flagged));

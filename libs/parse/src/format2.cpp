@@ -123,15 +123,15 @@ void finish_events(EventLog& log, const DiagFn& diag) {
   log.records = std::move(kept);
 }
 
-void apply_mag_not_new(std::vector<ImuSample>& samples) {
+void apply_mag_not_new(std::vector<imu::ImuSample>& samples) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Eigen::Vector3d held(nan, nan, nan);
-  for (ImuSample& s : samples) {
+  for (imu::ImuSample& s : samples) {
     const auto& h = s.mag_raw.xyz;
     if (h[0] == mag_not_new_raw && h[1] == mag_not_new_raw && h[2] == mag_not_new_raw) {
-      s.flags = (s.flags & ~static_cast<std::uint32_t>(flag_mag_overflow)) | flag_mag_not_ready;
+      s.flags = (s.flags & ~static_cast<std::uint32_t>(imu::flag_mag_overflow)) | imu::flag_mag_not_ready;
       s.mag_uT = held;
-    } else if ((s.flags & flag_mag_overflow) == 0) {
+    } else if ((s.flags & imu::flag_mag_overflow) == 0) {
       held = s.mag_uT;
     } else {
       held = Eigen::Vector3d(nan, nan, nan);  // after an overflow nothing fresh is known

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include <bbx/parse/imu_sample.hpp>
+#include <bbx/imu/sample.hpp>
 #include <bbx/parse/records.hpp>
 
 #include "ring.hpp"
@@ -28,6 +28,6 @@ void finish_events(EventLog& log, const DiagFn& diag);
 /// Chronological samples after SI conversion: a sample whose three magnetometer values are
 /// mag_not_new_raw gets flag_mag_not_ready (not flag_mag_overflow) and the previous fresh
 /// reading in mag_uT (NaN before the first one); raw counts stay as printed.
-void apply_mag_not_new(std::vector<ImuSample>& samples);
+void apply_mag_not_new(std::vector<imu::ImuSample>& samples);
 
 }  // namespace bbx::parse::detail
