@@ -4,6 +4,7 @@ add_library(bbx_parse
   src/cross_checks.cpp
   src/diagnostic.cpp
   src/dump_writer.cpp
+  src/event_records.cpp
   src/export.cpp
   src/framing.cpp
   src/gps_decode.cpp

@@ -84,6 +84,13 @@ TEST(GrammarDoc, ImuHeaderTable) { expect_same("m_header", bbx::parse::imu_heade
 TEST(GrammarDoc, ImuRecordTable) { expect_same("m_record", bbx::parse::imu_record_fields); }
 TEST(GrammarDoc, GpsHeaderTable) { expect_same("g_header", bbx::parse::gps_header_fields); }
 TEST(GrammarDoc, GpsRecordTable) { expect_same("g_record", bbx::parse::gps_record_fields); }
+// Format 2 (docs/dump-format.md section 13).
+TEST(GrammarDoc, PowerOnV2Table) { expect_same("l_v2", bbx::parse::poweron_fields_v2); }
+TEST(GrammarDoc, ImuHeaderV2Table) { expect_same("m_header_v2", bbx::parse::imu_header_fields_v2); }
+TEST(GrammarDoc, GpsRecordV2Table) { expect_same("g_record_v2", bbx::parse::gps_record_fields_v2); }
+TEST(GrammarDoc, HealthTable) { expect_same("h", bbx::parse::health_fields); }
+TEST(GrammarDoc, EventHeaderTable) { expect_same("e_header", bbx::parse::event_header_fields); }
+TEST(GrammarDoc, EventRecordTable) { expect_same("e_record", bbx::parse::event_record_fields); }
 
 TEST(GrammarDoc, EveryDefsHFieldHasAPlace) {
   // Thesis Appendix B.1: every stored CF_*/CFG_* (lines 120-227), OP_*/OPC_* (53-109) and
@@ -178,16 +185,26 @@ std::vector<std::string> example_lines() {
   return lines;
 }
 
-TEST(GrammarDoc, StructureDamageTable) {
-  const std::vector<std::string> base = example_lines();
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+// Applies every row of the doc table `name` to the dump `base` (one string per line): the line is
+// inserted or substituted where the row says, and the row's diagnostic must appear at that line.
+void check_structure_table(const std::vector<std::string>& base, const std::string& name) {
   ASSERT_GT(base.size(), 20u);
   {
     std::string clean;
     for (const auto& l : base) clean += l + "\n";
-    ASSERT_EQ(parse_dump(clean).error_count(), 0u) << "the section 10 example parses cleanly";
+    const ParseResult r = parse_dump(clean);
+    ASSERT_EQ(r.error_count(), 0u) << "the base dump parses cleanly";
+    ASSERT_TRUE(r.diagnostics.empty()) << r.diagnostics.front().message;
   }
-  const auto rows = doc_table("structure", "/structure");
-  ASSERT_GE(rows.size(), 15u);
+  const auto rows = doc_table(name, "/" + name);
+  ASSERT_GE(rows.size(), 10u);
   for (const Row& row : rows) {
     ASSERT_EQ(row.size(), 4u);
     const std::string line = unquote(row[0]);
@@ -196,20 +213,20 @@ TEST(GrammarDoc, StructureDamageTable) {
     std::vector<std::string> lines = base;
     const auto index_of = [&](const std::string& prefix) {
       for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (lines[i] == prefix) return i;  // an exact line first (`#[e` is not `#[end]#`)
+      }
+      for (std::size_t i = 0; i < lines.size(); ++i) {
         if (lines[i].rfind(prefix, 0) == 0) return i;
       }
       ADD_FAILURE() << "no line " << prefix;
       return std::size_t{0};
     };
     std::size_t at = 0;  // 0-based index of the inserted or replaced line
-    if (where == "after `m]#`") {
-      at = index_of("m]#") + 1;
-      lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), line);
-    } else if (where == "after `#[end]#`") {
-      at = index_of("#[end]#") + 1;
-      lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), line);
-    } else if (where == "after the first m record") {
+    if (where == "after the first m record") {
       at = index_of("0 0 ") + 1;
+      lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), line);
+    } else if (where.rfind("after ", 0) == 0) {
+      at = index_of(unquote(where.substr(6))) + 1;
       lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(at), line);
     } else if (where.rfind("instead of ", 0) == 0) {
       at = index_of(unquote(where.substr(11)));
@@ -233,6 +250,15 @@ TEST(GrammarDoc, StructureDamageTable) {
     }
     EXPECT_TRUE(found) << "expected " << row[2] << " " << row[3] << " at line " << no;
   }
+}
+
+TEST(GrammarDoc, StructureDamageTable) { check_structure_table(example_lines(), "structure"); }
+
+// Format 2 (dump-format.md 13.7): the same rules know #[bbx 2]#, #[h, h]#, #[e and e]#.
+TEST(GrammarDoc, StructureDamageTableFormat2) {
+  check_structure_table(
+      split_lines(test::read(test::source_dir() / "testdata" / "rig" / "e2e_short_crash" / "dump.txt")),
+      "structure2");
 }
 
 TEST(GrammarDoc, LinesAfterTheEndMarkerAreConsole) {

@@ -8,6 +8,7 @@
 
 #include <bbx/parse/grammar.hpp>
 
+#include "decimal.hpp"
 #include "lex.hpp"
 
 namespace bbx::parse::detail {
@@ -63,9 +64,10 @@ std::string near_structural(std::string_view t) {
   if (t.empty() || t.size() > 21 || t.substr(0, 4).find_first_of("#[]") == std::string_view::npos) {
     return {};
   }
-  const std::string version = fmt::format("#[bbx {}]#", dump_format_version);
-  for (const std::string_view fixed : {std::string_view("#[end]#"), std::string_view(version)}) {
-    if (one_edit(t, fixed)) return std::string(fixed);
+  if (one_edit(t, "#[end]#")) return "#[end]#";
+  for (int v = dump_format_version; v <= dump_format_latest; ++v) {  // every defined format
+    const std::string version = fmt::format("#[bbx {}]#", v);
+    if (one_edit(t, version)) return version;
   }
   for (char c = 'a'; c <= 'z'; ++c) {
     const char begin[3] = {'#', '[', c};
@@ -94,6 +96,26 @@ bool report_damaged_structure(std::string_view t, std::size_t no, std::string se
                         "structure (the line is not used)",
                         t, form));
   return true;
+}
+
+void read_version_line(std::string_view t, std::size_t no, int& format_version, Diags& diags) {
+  std::int64_t v = 0;
+  const bool shaped = t.size() > 8 && t.substr(0, 6) == "#[bbx " && t.substr(t.size() - 2) == "]#";
+  if (!shaped || parse_decimal(t.substr(6, t.size() - 8), v) != NumStatus::ok) {
+    diags.add(Severity::error, DiagKind::bad_version, no, "", "",
+              fmt::format("malformed version line (expected '#[bbx N]#', N {} to {}); parsed as "
+                          "version {}",
+                          dump_format_version, dump_format_latest, dump_format_version));
+    return;
+  }
+  if (v < dump_format_version || v > dump_format_latest) {
+    diags.add(Severity::error, DiagKind::bad_version, no, "", "",
+              fmt::format("unsupported format version {}; parsed as version {}", v,
+                          dump_format_version));
+    format_version = v > 0 && v < 1000000 ? static_cast<int>(v) : -1;
+    return;
+  }
+  format_version = static_cast<int>(v);
 }
 
 void check_console_line(std::string_view t, std::size_t no, Diags& diags) {

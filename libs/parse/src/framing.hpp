@@ -17,12 +17,17 @@ enum class LineKind { blank, version, begin, end_marker, end_line, other };
 
 /// If `line` (not itself structural) is one edit (insertion, deletion or substitution of one byte,
 /// e.g. a flipped case or a trailing space) away from a structural line, that structural line's
-/// form ("#[m", "m]# <count> *HHHH", "#[end]#", "#[bbx 1]#"); else "".
+/// form ("#[m", "m]# <count> *HHHH", "#[end]#", "#[bbx 1]#", "#[bbx 2]#"); else "".
 [[nodiscard]] std::string near_structural(std::string_view line);
 
 /// Reports `line` as damaged_structure (error) if near_structural finds a form; returns whether.
 bool report_damaged_structure(std::string_view line, std::size_t line_no, std::string section,
                               Diags& diags);
+
+/// Reads a version line (LineKind::version) into `format_version` (1 .. dump_format_latest);
+/// a malformed or unsupported one is a bad_version error (docs/dump-format.md section 3).
+void read_version_line(std::string_view line, std::size_t line_no, int& format_version,
+                       Diags& diags);
 
 /// Checks a console line (outside any section, before #[end]#): damaged structure, a valid record
 /// checksum (record_outside_section, error), non-printable bytes (binary_bytes, warning).

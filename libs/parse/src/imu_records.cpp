@@ -52,7 +52,7 @@ bool decode_imu_record(std::string_view p, const char* limit, std::size_t no, bo
     if (!split_tokens(p, tok, SectionId::m, no, diags)) return false;
     if (!parse_numeric_tokens(tok, imu_record_fields, v, SectionId::m, no, diags)) return false;
   }
-  note_record_order(progress, imu_header_fields.size(), SectionId::m, no, diags);
+  note_record_order(progress, progress.header_size, SectionId::m, no, diags);
   push_imu(v, no, checked, out);
   return true;
 }

@@ -63,15 +63,19 @@ struct SectionProgress {
   std::size_t records_seen = 0;
   bool order_warned = false;
   bool before_header_warned = false;
+  int format_version = 1;       ///< of the dump (the version line), set when the section opens
+  std::size_t header_size = 0;  ///< named fields of the section's header in that format
 };
 
-/// The named-field record of a section (f, l, or the m/g header).
+/// The named-field record of a section (f, l, h, or the m/g/e header).
 [[nodiscard]] inline NamedRecord& named_record(ParseResult& r, SectionId s) {
   switch (s) {
     case SectionId::f: return r.factory;
     case SectionId::l: return r.poweron;
     case SectionId::m: return r.imu.header;
     case SectionId::g: return r.gps.header;
+    case SectionId::h: return r.health;
+    case SectionId::e: return r.events.header;
   }
   return r.factory;
 }

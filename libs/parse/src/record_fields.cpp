@@ -94,6 +94,19 @@ std::string text_problem(const FieldSpec& spec, std::string_view v) {
   return {};
 }
 
+bool check_text_tokens(std::span<const std::string_view> tok, std::span<const FieldSpec> spec,
+                       std::size_t first, SectionId s, std::size_t line, Diags& diags) {
+  for (std::size_t k = first; k < tok.size(); ++k) {
+    const std::string why = text_problem(spec[k], tok[k]);
+    if (!why.empty()) {
+      diags.add(Severity::error, DiagKind::bad_text, line, s, std::string(spec[k].name),
+                fmt::format("{}: {}: rejected", spec[k].name, why));
+      return false;
+    }
+  }
+  return true;
+}
+
 void note_record_order(SectionProgress& progress, std::size_t header_size, SectionId s,
                        std::size_t line, Diags& diags) {
   ++progress.records_seen;

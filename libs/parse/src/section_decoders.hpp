@@ -1,6 +1,6 @@
 #pragma once
 // Internal: decoders of one record line's payload (checksum suffix already verified and removed)
-// for each section kind (docs/dump-format.md sections 5-7). Each returns true if the line was
+// for each section kind (docs/dump-format.md sections 5-7 and 13). Each returns true if the line was
 // accepted; a rejected line has been reported. A new record layout (a new format version) is a new
 // decoder here, dispatched by section_machine.cpp. Not installed.
 #include <array>
@@ -35,9 +35,14 @@ inline constexpr std::size_t imu_fields = imu_record_fields.size();
 bool imu_fields_fast(std::string_view payload, const char* limit,
                      std::array<std::int64_t, imu_fields>& values) noexcept;
 
-/// g message record (gps_record_fields) appended to `out` with its raw text fields.
+/// g message record (gps_record_fields; format 2: + gps_record_fields_v2, the sample stamps)
+/// appended to `out` with its raw text fields.
 bool decode_gps_record(std::string_view payload, std::size_t line, bool checked,
                        SectionProgress& progress, std::vector<GpsRecord>& out, Diags& diags);
+
+/// e event-table record (event_record_fields, format 2, docs/dump-format.md 13) appended to `out`.
+bool decode_event_record(std::string_view payload, std::size_t line,
+                         SectionProgress& progress, std::vector<EventRecord>& out, Diags& diags);
 
 // Pieces shared by the decoders (record_fields.cpp).
 
@@ -61,6 +66,11 @@ bool split_tokens(std::string_view payload, std::span<std::string_view> tok, Sec
 bool parse_numeric_tokens(std::span<const std::string_view> tok, std::span<const FieldSpec> spec,
                           std::span<std::int64_t> values, SectionId s, std::size_t line,
                           Diags& diags);
+
+/// Checks tok[first..] against the text/token rows spec[first..]; reports the first bad one
+/// (bad_text) and returns false.
+bool check_text_tokens(std::span<const std::string_view> tok, std::span<const FieldSpec> spec,
+                       std::size_t first, SectionId s, std::size_t line, Diags& diags);
 
 /// Why a text/token value is invalid, or "" if it is fine.
 [[nodiscard]] std::string text_problem(const FieldSpec& spec, std::string_view value);

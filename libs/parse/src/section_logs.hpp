@@ -36,6 +36,9 @@ std::optional<std::int64_t> finish_imu(ParseResult& r, std::vector<imu::ImuSampl
 void finish_gps(ParseResult& r, std::vector<GpsRecord> records, std::size_t end_line,
                 std::optional<std::int64_t> imu_trigger_position, Diags& diags);
 
+/// Orders the e records by slot and rejects a slot given twice (duplicate_sample).
+void finish_events(ParseResult& r, std::vector<EventRecord> records, Diags& diags);
+
 /// Checks between sections (l against the m header); warnings only.
 void cross_checks(ParseResult& r, Diags& diags);
 

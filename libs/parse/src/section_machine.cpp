@@ -40,6 +40,8 @@ class Parser {
     r_.poweron.spec = poweron_fields;
     r_.imu.header.spec = imu_header_fields;
     r_.gps.header.spec = gps_header_fields;
+    r_.health.spec = health_fields;
+    r_.events.header.spec = event_header_fields;
     const std::size_t no = detail::for_each_line(
         in_, [this](std::string_view t, std::size_t n, std::size_t offset) {
           line_offset_ = offset;
@@ -79,6 +81,7 @@ class Parser {
     if (seen_[sidx(SectionId::g)]) {
       detail::finish_gps(r_, std::move(gps_), end_line_of_[sidx(SectionId::g)], trigger_pos, diags_);
     }
+    if (seen_[sidx(SectionId::e)]) detail::finish_events(r_, std::move(events_), diags_);
     detail::cross_checks(r_, diags_);
     r_.is_dump = version_seen_ || std::any_of(seen_.begin(), seen_.end(), [](bool b) { return b; });
     if (!r_.is_dump) {
@@ -141,7 +144,14 @@ class Parser {
         return;
       case LineKind::version:
         ++r_.counts.structural;
-        version_line(t, no);
+        if (version_seen_) {
+          diag(Severity::warning, DiagKind::duplicate_version, no, "", "",
+               fmt::format("second version line (first at line {})", version_line_));
+          return;
+        }
+        version_seen_ = true;
+        version_line_ = no;
+        detail::read_version_line(t, no, r_.format_version, diags_);
         return;
       case LineKind::end_marker:
         ++r_.counts.structural;
@@ -195,32 +205,6 @@ class Parser {
     return detail::report_damaged_structure(t, no, open_ ? sname(*open_) : "", diags_);
   }
 
-  void version_line(std::string_view t, std::size_t no) {
-    if (version_seen_) {
-      diag(Severity::warning, DiagKind::duplicate_version, no, "", "",
-           fmt::format("second version line (first at line {})", version_line_));
-      return;
-    }
-    version_seen_ = true;
-    version_line_ = no;
-    std::int64_t v = 0;
-    const bool shaped = t.size() > 8 && t.substr(0, 6) == "#[bbx " && t.substr(t.size() - 2) == "]#";
-    if (!shaped || detail::parse_decimal(t.substr(6, t.size() - 8), v) != NumStatus::ok) {
-      diag(Severity::error, DiagKind::bad_version, no, "", "",
-           fmt::format("malformed version line (expected '#[bbx {}]#'); parsed as version {}",
-                       dump_format_version, dump_format_version));
-      return;
-    }
-    if (v != dump_format_version) {
-      diag(Severity::error, DiagKind::bad_version, no, "", "",
-           fmt::format("unsupported format version {}; parsed as version {}", v,
-                       dump_format_version));
-      r_.format_version = v > 0 && v < 1000000 ? static_cast<int>(v) : -1;
-      return;
-    }
-    r_.format_version = dump_format_version;
-  }
-
   void open_section(SectionId s, std::size_t no) {
     if (!version_seen_ && !no_version_reported_) {
       no_version_reported_ = true;
@@ -248,6 +232,14 @@ class Parser {
     seen_line_[sidx(s)] = no;
     r_.counts.of(s).present = true;
     NamedRecord& rec = detail::named_record(r_, s);
+    // A format-2 dump appends fields to some tables (docs/dump-format.md 13); an unsupported
+    // version is parsed as version 1.
+    const int v = r_.format_version >= 1 && r_.format_version <= dump_format_latest
+                      ? r_.format_version
+                      : dump_format_version;
+    rec.spec = named_fields(s, v);
+    progress_.format_version = v;
+    progress_.header_size = rec.spec.size();
     rec.present = true;
     rec.begin_line = no;
     rec.values.assign(rec.spec.size(), std::nullopt);
@@ -341,14 +333,17 @@ class Parser {
     const bool checked = payload->checked;
     const std::string_view p = payload->text;
     bool ok = false;
-    if (s == SectionId::f || s == SectionId::l || (!p.empty() && is_lower(p[0]))) {
+    if (s == SectionId::f || s == SectionId::l || s == SectionId::h ||
+        (!p.empty() && is_lower(p[0]))) {
       ok = detail::decode_named_field(detail::named_record(r_, s), s, p, no, checked, progress_,
                                       diags_);
     } else if (s == SectionId::m) {
       ok = detail::decode_imu_record(p, in_.data() + in_.size(), no, checked, progress_, imu_,
                                      diags_);
-    } else {
+    } else if (s == SectionId::g) {
       ok = detail::decode_gps_record(p, no, checked, progress_, gps_, diags_);
+    } else {
+      ok = detail::decode_event_record(p, no, progress_, events_, diags_);
     }
     if (!ok) {
       ++c.rejected;
@@ -369,9 +364,9 @@ class Parser {
   char unknown_ = 0;  ///< letter of an open unknown section, 0 if none
   std::size_t open_line_ = 0;
   detail::SectionProgress progress_;
-  std::array<bool, 4> seen_{};
-  std::array<std::size_t, 4> seen_line_{};
-  std::array<std::size_t, 4> end_line_of_{};
+  std::array<bool, all_sections.size()> seen_{};
+  std::array<std::size_t, all_sections.size()> seen_line_{};
+  std::array<std::size_t, all_sections.size()> end_line_of_{};
   bool version_seen_ = false;
   std::size_t version_line_ = 0;
   bool no_version_reported_ = false;
@@ -380,6 +375,7 @@ class Parser {
   std::size_t line_offset_ = 0;
   std::vector<imu::ImuSample> imu_;
   std::vector<GpsRecord> gps_;
+  std::vector<EventRecord> events_;
 };
 
 }  // namespace

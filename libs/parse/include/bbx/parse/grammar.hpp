@@ -1,38 +1,34 @@
 #pragma once
 // The dump grammar as data: one table per section (docs/dump-format.md, sections 5-7). The parser,
 // the writer and the doc agree with these tables; tests/parse/grammar_doc_test.cpp checks the doc's
-// tables against them row by row. Defs.h names refer to thesis Appendix B.1.
+// tables against them row by row. Defs.h names refer to thesis Appendix B.1. Format 2's additions
+// are in grammar_format2.hpp (docs/dump-format.md section 13).
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include <bbx/parse/field_spec.hpp>
+#include <bbx/parse/grammar_format2.hpp>
+
 namespace bbx::parse {
 
-/// Value types of docs/dump-format.md section 4.
-enum class FieldType { i16, u8, u16, i32, u32, addr, code, text, token };
 
-struct FieldSpec {
-  std::string_view name;     ///< English snake_case name printed in the dump
-  FieldType type;
-  std::size_t max_len;       ///< text/token: maximum characters (Defs.h size minus NUL); else 0
-  std::string_view unit;     ///< "-" none, "raw" counts, or a unit
-  std::string_view defs_h;   ///< Defs.h field it stores ("-" when none)
-  std::string_view meaning;
-};
-
-/// Sections of a dump (thesis Table 3.3 letters).
-enum class SectionId { f, l, m, g };
-inline constexpr std::array<SectionId, 4> all_sections{SectionId::f, SectionId::l, SectionId::m,
-                                                       SectionId::g};
+/// Sections of a dump (thesis Table 3.3 letters; h and e: format 2, docs/dump-format.md 13).
+enum class SectionId { f, l, m, g, h, e };
+inline constexpr std::array<SectionId, 6> all_sections{SectionId::f, SectionId::l, SectionId::m,
+                                                       SectionId::g, SectionId::h, SectionId::e};
 [[nodiscard]] constexpr char section_letter(SectionId s) {
   switch (s) {
     case SectionId::f: return 'f';
     case SectionId::l: return 'l';
     case SectionId::m: return 'm';
     case SectionId::g: return 'g';
+    case SectionId::h: return 'h';
+    case SectionId::e: return 'e';
   }
   return '?';
 }
@@ -42,6 +38,8 @@ inline constexpr std::array<SectionId, 4> all_sections{SectionId::f, SectionId::
     case 'l': return SectionId::l;
     case 'm': return SectionId::m;
     case 'g': return SectionId::g;
+    case 'h': return SectionId::h;
+    case 'e': return SectionId::e;
     default: return std::nullopt;
   }
 }
@@ -296,13 +294,23 @@ inline constexpr std::array<FieldSpec, 21> gps_record_fields{{
 inline constexpr std::size_t gps_first_text_field = 3;
 inline constexpr std::size_t gps_text_field_count = gps_record_fields.size() - gps_first_text_field;
 
-/// Named-field table of a section (f, l) or of a section's header (m, g).
-[[nodiscard]] constexpr std::span<const FieldSpec> named_fields(SectionId s) {
+/// Whole format-2 tables of the sections that grew.
+inline constexpr auto poweron_fields_format2 = concat_fields(poweron_fields, poweron_fields_v2);
+inline constexpr auto imu_header_fields_format2 = concat_fields(imu_header_fields, imu_header_fields_v2);
+inline constexpr auto gps_record_fields_format2 = concat_fields(gps_record_fields, gps_record_fields_v2);
+
+/// Named-field table of a section (f, l, h) or of a section's header (m, g, e) in format
+/// `version` (1 or 2; h and e exist in format 2 only, their tables are returned for any version).
+[[nodiscard]] constexpr std::span<const FieldSpec> named_fields(SectionId s, int version = 1) {
   switch (s) {
     case SectionId::f: return factory_fields;
-    case SectionId::l: return poweron_fields;
-    case SectionId::m: return imu_header_fields;
+    case SectionId::l: return version >= 2 ? std::span<const FieldSpec>(poweron_fields_format2)
+                                           : std::span<const FieldSpec>(poweron_fields);
+    case SectionId::m: return version >= 2 ? std::span<const FieldSpec>(imu_header_fields_format2)
+                                           : std::span<const FieldSpec>(imu_header_fields);
     case SectionId::g: return gps_header_fields;
+    case SectionId::h: return health_fields;
+    case SectionId::e: return event_header_fields;
   }
   return {};
 }
