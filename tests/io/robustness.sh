@@ -9,7 +9,8 @@ src=$1
 apps=$2
 parse=$apps/bbx-parse/bbx-parse calib=$apps/bbx-calib/bbx-calib
 fuse=$apps/bbx-fuse/bbx-fuse sim=$apps/bbx-sim/bbx-sim
-export parse calib fuse sim
+event=$apps/bbx-event/bbx-event nav=$apps/bbx-nav/bbx-nav
+export parse calib fuse sim event nav
 W=$(mktemp -d)
 full=$W/full
 cleanup() { mountpoint -q "$full" 2>/dev/null && umount "$full"; rm -rf "$W"; }
@@ -84,6 +85,16 @@ row collision "bbx-fuse: CSV and sidecar are one file" 6 '$fuse $in/crash.txt -o
 row collision "bbx-fuse: stdout appended to the input" 6 '$fuse $in/crash_imu.csv -o - >> $in/crash_imu.csv'
 row collision "bbx-sim: --truth is the scenario" 6 '$sim $in/scenario.json --truth $in/scenario.json --samples $out/s.csv' '! test -e $out/s.csv'
 row collision "bbx-sim: two outputs on one file" 6 '$sim $in/scenario.json --truth $out/t.csv --samples $out/../out/t.csv' '! test -e $out/t.csv'
+row collision "bbx-event: -o directory holds the input as event.json" 6 'cp $in/crash.txt $out/event.json && $event $out/event.json -o $out; r=$?; cmp -s $in/crash.txt $out/event.json || exit 98; rm -f $out/event.json; exit $r' '! test -e $out/delta_v.csv'
+row collision "bbx-event: --mounting file inside -o" 6 'mkdir -p $out/ev && cp $in/calib.json $out/ev/rollover.csv && $event $in/crash.txt --mounting $out/ev/rollover.csv -o $out/ev; r=$?; cmp -s $in/calib.json $out/ev/rollover.csv || exit 98; rm -rf $out/ev; exit $r'
+row collision "bbx-nav: -o is the input" 6 '$nav $in/crash.txt -o $in/crash.txt'
+row collision "bbx-nav: sidecar is the calibration" 6 '$nav $in/crash.txt --calib $in/calib.json -o $out/n.csv --meta $in/calib.json' '! test -e $out/n.csv'
+row collision "bbx-nav: CSV and sidecar are one file" 6 '$nav $in/crash.txt -o $out/n.csv --meta $out/n.csv' '! test -e $out/n.csv'
+row success "bbx-event: the frontal crash, inputs identical" 0 '$event $in/crash.txt --calib $in/calib.json -q -o $out/evok' 'test -s $out/evok/event.json'
+row success "bbx-nav: the frontal crash, inputs identical" 0 '$nav $in/crash.txt --calib $in/calib.json -o $out/navok.csv' 'test -s $out/navok.csv && test -s $out/navok.json'
+row invalid "bbx-event: not a dump" 4 '$event $in/notadump.txt -o $out/ne' '! test -e $out/ne/event.json'
+row invalid "bbx-nav: not a dump" 4 '$nav $in/notadump.txt -o $out/nn.csv' '! test -e $out/nn.csv'
+row invalid "bbx-event: invalid calibration" 4 '$event $in/crash.txt --calib $in/cal_singular.json -o $out/ne' '! test -e $out/ne/event.json'
 
 # ---- symlinked / special output on failure (victims untouched) ----
 row symlink "bbx-fuse fails: -o symlink, target untouched" 4 '$fuse $in/notadump.txt -o $out/link.csv' 'test -L $out/link.csv && grep -q victim $out/victim'
@@ -101,7 +112,8 @@ row stdout "bbx-parse --help > /dev/full" 6 '$parse --help > /dev/full'
 row stdout "bbx-calib apply to a closed stdout" 6 '$calib apply $in/crash_imu.csv -c $in/calib.json >&-'
 
 # ---- closed / odd stdin (3) ----
-for t in "parse - -o $out/p" "calib gyro -" "fuse - -o $out/x.csv" "sim - --truth $out/t.csv --samples $out/s.csv"; do
+for t in "parse - -o $out/p" "calib gyro -" "fuse - -o $out/x.csv" "sim - --truth $out/t.csv --samples $out/s.csv" \
+         "event - -o $out/ev" "nav - -o $out/n.csv"; do
   tool=${t%% *} args=${t#* }
   row stdin "bbx-$tool: closed stdin (<&-)" 3 "\$$tool $args <&-"
   row stdin "bbx-$tool: /dev/zero on stdin" 3 "\$$tool $args < /dev/zero"

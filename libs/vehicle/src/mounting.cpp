@@ -155,6 +155,18 @@ Mounting mounting_from_json(std::string_view text) {
   }
 }
 
+bool mounting_option_is_file(std::string_view option) {
+  return !option.empty() && option != "estimate" && option != "identity" && option != "seed";
+}
+
+Mounting mounting_for_option(std::string_view option, std::span<const imu::ImuSample> samples,
+                             std::span<const parse::GpsRecord> gps, std::string_view file_text) {
+  if (option.empty() || option == "estimate") return estimate_mounting(samples, gps);
+  if (option == "identity") return identity_mounting();
+  if (option == "seed") return seed_mounting();
+  return mounting_from_json(file_text);
+}
+
 double rotation_angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   const double c = std::clamp((( a.transpose() * b).trace() - 1.0) / 2.0, -1.0, 1.0);
   return std::acos(c) / kDeg;

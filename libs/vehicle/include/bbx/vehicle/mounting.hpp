@@ -121,6 +121,14 @@ struct Mounting {
 /// Errors give valid = false with the reason.
 [[nodiscard]] Mounting mounting_from_json(std::string_view text);
 
+/// The `--mounting` option shared by bbx-event and bbx-nav (docs/vehicle.md): "" or "estimate"
+/// estimates from the dump, "identity" / "seed" name a fixed box, anything else is a mounting
+/// file whose text the caller read (`file_text`).
+[[nodiscard]] bool mounting_option_is_file(std::string_view option);
+[[nodiscard]] Mounting mounting_for_option(std::string_view option, std::span<const imu::ImuSample> samples,
+                                           std::span<const parse::GpsRecord> gps,
+                                           std::string_view file_text = {});
+
 /// Angle (deg) of the rotation a^T b: the distance between two mountings.
 [[nodiscard]] double rotation_angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
