@@ -10,7 +10,6 @@ add_library(bbx_fusion
   src/fixed_format.cpp
   src/fuse.cpp
   src/fuse_input.cpp
-  src/imu_csv_reader.cpp
   src/madgwick.cpp
   src/mag_disturbance.cpp
   src/mahony.cpp

@@ -2,8 +2,10 @@
 
 #include <bbx/fusion/compare_csv.hpp>
 
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -11,9 +13,8 @@
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/fusion/orientation_csv.hpp>
 #include <bbx/parse/dump.hpp>
+#include <bbx/parse/imu_csv.hpp>
 #include <bbx/version.hpp>
-
-#include "imu_csv_reader.hpp"
 
 namespace bbx::fusion {
 
@@ -30,12 +31,12 @@ ojson matrix_json(const Eigen::Matrix3d& m) {
 }
 ojson vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-// bbx provenance: a dump, or an imu.csv written by bbx-parse: its provenance comment line, or
-// (headers on line 1, provenance in parse-report.json) bbx-parse's own full header, whose
-// sram_address and line columns no foreign logger writes.
+// bbx provenance: a dump, or an imu.csv written by bbx-parse (header on line 1, provenance in
+// parse-report.json): bbx-parse's own full header, whose sram_address and line columns no
+// foreign logger writes.
 bool has_bbx_provenance(const io::Input& in, bool is_dump) {
   const std::string_view text(in.bytes);
-  if (is_dump || text.starts_with("# bbx-parse ")) return true;
+  if (is_dump) return true;
   const std::string_view header = text.substr(0, text.find('\n'));
   return header.starts_with("index,t_s,ax_mps2,") && header.ends_with(",flags,sram_address,line");
 }
@@ -45,6 +46,31 @@ struct Samples {
   std::optional<parse::ParseResult> dump;
   ojson meta;
 };
+
+// The one imu.csv reader (bbx/parse/imu_csv.hpp); a CsvError becomes an invalid-input Failure
+// naming the file, line and column. Each sample's `line` becomes its line in this CSV (the
+// line the fusion messages name), `index` its row number when the CSV has no index column.
+std::vector<imu::ImuSample> read_csv_samples(const io::Input& input, bool marg) {
+  parse::ImuCsvTable table;
+  try {
+    table = parse::read_imu_csv(input.bytes, input.name);
+  } catch (const parse::CsvError& e) {
+    throw Failure(ExitCode::invalid, e.what());
+  }
+  const auto& has = table.has;
+  const auto need = [&](bool present, std::string_view columns) {
+    if (!present) throw Failure(ExitCode::invalid, fmt::format("{}:1:0: the CSV has no {} column(s)", input.name, columns));
+  };
+  need(has.t_s, "t_s");
+  need(has.accel_si, "ax_mps2,ay_mps2,az_mps2");
+  need(has.gyro_si, "gx_rads,gy_rads,gz_rads");
+  if (marg) need(has.mag_si, "mx_uT,my_uT,mz_uT (or give --imu)");
+  for (std::size_t i = 0; i < table.samples.size(); ++i) {
+    table.samples[i].line = parse::ImuCsvTable::csv_line(i);
+    if (!has.index) table.samples[i].index = static_cast<std::uint32_t>(i);
+  }
+  return std::move(table.samples);
+}
 
 Samples read_samples(const io::Input& input, bool is_dump, bool marg, std::vector<std::string>& warnings) {
   Samples s;
@@ -67,11 +93,7 @@ Samples read_samples(const io::Input& input, bool is_dump, bool marg, std::vecto
     s.meta = {{"format", "dump"}, {"parse_errors", d.error_count()},
               {"parse_warnings", d.warning_count()}, {"missing_samples", d.imu.missing_samples}};
   } else {
-    try {
-      s.samples = detail::read_imu_csv(input.bytes, marg);
-    } catch (const std::exception& e) {
-      throw Failure(ExitCode::invalid, input.name + ": " + e.what());
-    }
+    s.samples = read_csv_samples(input, marg);
     s.meta = {{"format", "imu.csv"}};
   }
   if (s.samples.size() < 2)
