@@ -4,6 +4,7 @@ add_library(bbx_event
   src/capture.cpp
   src/clipping.cpp
   src/event_facts.cpp
+  src/nav_speed.cpp
   src/part563.cpp
   src/precrash.cpp
   src/report_json.cpp
@@ -14,7 +15,7 @@ add_library(bbx_event
 add_library(bbx::event ALIAS bbx_event)
 target_include_directories(bbx_event PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bbx_event PUBLIC bbx::vehicle bbx::imu bbx::parse Eigen3::Eigen
+target_link_libraries(bbx_event PUBLIC bbx::nav bbx::vehicle bbx::imu bbx::parse Eigen3::Eigen
                                 PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_features(bbx_event PUBLIC cxx_std_20)
 bbx_target_warnings(bbx_event)

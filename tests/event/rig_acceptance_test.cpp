@@ -5,6 +5,7 @@
 #include <bbx/calib/calibration_file.hpp>
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/event/analysis.hpp>
+#include <bbx/event/nav_speed.hpp>
 #include <bbx/event/capture.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/vehicle/mounting.hpp>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -134,6 +136,46 @@ TEST_P(RigAcceptance, AgainstScenarioTruth) {
                 e.dv_resultant_max_kmh, t.dv_kmh, 100.0 * (e.dv_resultant_max_kmh / t.dv_kmh - 1.0),
                 e.clip.clipped ? "yes" : "no", e.dv_resultant_bounds_kmh.lo, e.dv_resultant_bounds_kmh.hi,
                 e.dv_resultant_bounds_kmh.hi - e.dv_resultant_bounds_kmh.lo);
+  }
+}
+
+// Speed at time zero from both sources (GPS; libs/nav through bbx/event/nav_speed.hpp) against the
+// scenario: the end speed of the drive segment just before the first crash segment.
+TEST_P(RigAcceptance, SpeedAtTimeZeroBothSources) {
+  const std::string dir = std::string(BBX_RIG_DIR) + "/" + GetParam();
+  const auto sim = nlohmann::json::parse(slurp(dir + "/sim.json"));
+  std::optional<double> truth_kmh;
+  for (const auto& seg : sim["scenario"]["segments"]) {
+    if (seg["type"] == "crash") break;
+    truth_kmh = seg.contains("speed_end_kmh") ? std::optional<double>(seg["speed_end_kmh"].get<double>()) : std::nullopt;
+  }
+  if (!truth_kmh || *truth_kmh < 5.0) GTEST_SKIP() << "no steady drive before the first crash";
+  const auto dump = bbx::parse::parse_dump_file(dir + "/dump.txt");
+  const auto calib = bbx::calib::read_calibration_text(slurp(BBX_EVENT_CALIB));
+  const auto samples = bbx::calib::apply_calibration(calib, dump.imu.samples);
+  const auto m = bbx::vehicle::estimate_mounting(samples, dump.gps.records);
+  ASSERT_TRUE(m.valid);
+  const auto info = bbx::event::capture_info(dump, "test");
+  const auto gps = bbx::event::analyze(samples, dump.gps.records, info, m);
+  const auto nav = bbx::event::navigated_speed(samples, dump.gps.records, m);
+  ASSERT_TRUE(nav.problem.empty()) << nav.problem;
+  const auto fused = bbx::event::analyze(samples, dump.gps.records, info, m, {}, nav.series);
+  if (gps.events.empty()) GTEST_SKIP() << "no Part 563 event";
+  ASSERT_EQ(fused.events.size(), gps.events.size());
+  EXPECT_EQ(fused.speed_source, "GPS-aided inertial (RTS smoothed)");
+  for (const auto* a : {&gps, &fused}) {
+    const auto& e = a->events.front();
+    ASSERT_TRUE(e.speed_at_time_zero_kmh && e.speed_at_time_zero_sigma_kmh);
+    const double err = *e.speed_at_time_zero_kmh - *truth_kmh;
+    std::printf("| %s | %s | speed at time zero %.2f +- %.2f km/h (truth %.1f, %+.2f) |\n", GetParam(),
+                a->speed_source.c_str(), *e.speed_at_time_zero_kmh, *e.speed_at_time_zero_sigma_kmh, *truth_kmh, err);
+    EXPECT_GT(*e.speed_at_time_zero_sigma_kmh, 0.0);
+    // The GPS speed is within 1 km/h of the truth. The navigated speed is not yet (2-3 km/h, 3-4
+    // sigma off on oblique_impact, two_events, unusual_mounting), which is why bbx-event keeps the
+    // GPS speed (docs/bbx-event.md "Speed source"); its values are printed, not asserted.
+    if (a == &gps) {
+      EXPECT_LE(std::abs(err), 1.0);
+    }
   }
 }
 

@@ -103,6 +103,7 @@ Analysis analyze(std::span<const imu::ImuSample> samples, std::span<const parse:
       e.utc_error_s = utc.error_s;
     }
     e.speed_at_time_zero_kmh = detail::speed_kmh_at(gps, speed, e.time_zero_s);
+    if (e.speed_at_time_zero_kmh) e.speed_at_time_zero_sigma_kmh = detail::speed_sigma_kmh_at(speed, p, e.time_zero_s);
     detail::precrash_tables(s, gps, speed, p, e);
     a.events.push_back(std::move(e));
   }

@@ -58,6 +58,15 @@ std::optional<double> speed_kmh_at(const GpsTrack& gps, const SpeedSeries& speed
   return *v * 3.6;
 }
 
+std::optional<double> speed_sigma_kmh_at(const SpeedSeries& speed, const EventParams& p, double t_s) {
+  if (speed.t_s.empty()) return p.gps_speed_sigma_kmh;
+  if (speed.speed_sigma_kmh.size() != speed.t_s.size()) return std::nullopt;
+  const auto it = std::lower_bound(speed.t_s.begin(), speed.t_s.end(), t_s);
+  if (it == speed.t_s.end() || it == speed.t_s.begin()) return std::nullopt;
+  const auto i = static_cast<std::size_t>(it - speed.t_s.begin());
+  return std::max(speed.speed_sigma_kmh[i - 1], speed.speed_sigma_kmh[i]);
+}
+
 Eigen::Vector2d tilt_deg(const BodySeries& s, const GpsTrack& gps, double t_s, double g_mps2) {
   const Eigen::Vector3d g = gravity_reference(s, gps, t_s - 0.5, t_s + 0.5, g_mps2);
   return {std::atan2(g.y(), g.z()) / kDeg, std::atan2(-g.x(), std::hypot(g.y(), g.z())) / kDeg};

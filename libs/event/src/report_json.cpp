@@ -85,6 +85,7 @@ std::string event_json(const Analysis& a) {
                                       : ordered_json(nullptr);
     x["gps_finding"] = e.gps.finding;
     x["speed_at_time_zero_kmh"] = e.speed_at_time_zero_kmh ? ordered_json(r3(*e.speed_at_time_zero_kmh)) : ordered_json(nullptr);
+    x["speed_at_time_zero_sigma_kmh"] = e.speed_at_time_zero_sigma_kmh ? ordered_json(r3(*e.speed_at_time_zero_sigma_kmh)) : ordered_json(nullptr);
     x["max_roll_rate_dps"] = r3(e.max_roll_rate_dps);
     x["findings"] = e.findings;
     events.push_back(x);

@@ -99,7 +99,8 @@ std::string summary(const Analysis& a) {
     if (e.clip.clipped && e.clip.first_clipped_s)
       s += fmt::format("  first beyond range t = {:.3f} s ({} samples near full scale)\n", *e.clip.first_clipped_s,
                        e.clip.clipped_samples);
-    s += fmt::format("  speed at time zero {} km/h; GPS: {}\n", opt(e.speed_at_time_zero_kmh, 1), e.gps.finding);
+    s += fmt::format("  speed at time zero {} +- {} km/h (1 sigma); GPS: {}\n", opt(e.speed_at_time_zero_kmh, 1),
+                     opt(e.speed_at_time_zero_sigma_kmh, 1), e.gps.finding);
     s += fmt::format("  yaw/roll/pitch change {:+.1f} / {:+.1f} / {:+.1f} deg; max roll rate {:.0f} dps\n",
                      e.yaw_change_deg, e.roll_change_deg, e.pitch_change_deg, e.max_roll_rate_dps);
     if (e.device_trigger_s)

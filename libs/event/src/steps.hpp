@@ -23,6 +23,9 @@ void precrash_tables(const BodySeries& s, const GpsTrack& gps, const SpeedSeries
 
 /// Speed (km/h) at t_s from the seam (nav) or the GPS; nullopt if neither covers t_s.
 [[nodiscard]] std::optional<double> speed_kmh_at(const GpsTrack& gps, const SpeedSeries& speed, double t_s);
+/// 1-sigma of speed_kmh_at: the series' sigma at the nearest earlier sample, the GPS noise
+/// without a series, nullopt for a series without sigma.
+[[nodiscard]] std::optional<double> speed_sigma_kmh_at(const SpeedSeries& speed, const EventParams& p, double t_s);
 
 /// Quasi-static roll and pitch (deg) at t_s: gravity = GPS/gyro kinematic acceleration minus the
 /// mean specific force over t_s +- 0.5 s.

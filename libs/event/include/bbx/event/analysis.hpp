@@ -35,6 +35,7 @@ struct CaptureInfo {
 struct SpeedSeries {
   std::string source;                  ///< e.g. "GPS-aided inertial (bbx-nav)"
   std::vector<double> t_s, speed_kmh;  ///< chronological
+  std::vector<double> speed_sigma_kmh;  ///< 1-sigma of each speed_kmh (empty: not known)
 };
 
 struct EventParams {
@@ -130,6 +131,8 @@ struct EventResult {
   ClipInfo clip;
   GpsCheck gps;
   std::optional<double> speed_at_time_zero_kmh;
+  /// 1-sigma of it: the series' sigma (libs/nav), or EventParams::gps_speed_sigma_kmh for GPS.
+  std::optional<double> speed_at_time_zero_sigma_kmh;
   std::vector<DeltaVRow> table;
   std::vector<PrecrashRow> precrash_2hz, precrash_10hz;
   std::vector<RollRow> rollover;

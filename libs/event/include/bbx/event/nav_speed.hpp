@@ -1,0 +1,34 @@
+#pragma once
+// The seam between libs/nav and the event analysis (docs/bbx-event.md "Speed source"): the
+// GPS-aided inertial speed (RTS smoothed, with its 1-sigma) as the SpeedSeries analyze() takes.
+// libs/event depends on libs/nav, never the reverse.
+//   const auto nav = bbx::event::navigated_speed(calibrated, dump.gps.records, mounting);
+//   auto a = bbx::event::analyze(calibrated, dump.gps.records, info, mounting, {}, nav.series);
+#include <optional>
+#include <span>
+#include <string>
+
+#include <bbx/event/analysis.hpp>
+#include <bbx/imu/sample.hpp>
+#include <bbx/nav/navigate.hpp>
+#include <bbx/parse/dump.hpp>
+#include <bbx/vehicle/mounting.hpp>
+
+namespace bbx::event {
+
+/// Speed and its sigma at every smoothed sample (bbx::nav::state_at), source from libs/nav.
+[[nodiscard]] SpeedSeries speed_series(const nav::NavResult& result);
+
+struct NavSpeed {
+  SpeedSeries series;   ///< empty when the navigation failed: analyze() then uses the GPS speed
+  std::string problem;  ///< why it failed ("" on success), for the limitations
+};
+
+/// Runs bbx::nav::navigate on the calibrated samples. Never throws on data: a navigation that
+/// throws or ends non-finite gives an empty series and the reason.
+[[nodiscard]] NavSpeed navigated_speed(std::span<const imu::ImuSample> samples,
+                                       std::span<const parse::GpsRecord> gps, const vehicle::Mounting& mounting,
+                                       const nav::NavParams& params = {},
+                                       std::optional<double> recorded_gravity_mps2 = std::nullopt);
+
+}  // namespace bbx::event

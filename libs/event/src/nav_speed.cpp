@@ -1,0 +1,53 @@
+#include <bbx/event/nav_speed.hpp>
+
+#include <cmath>
+#include <exception>
+
+#include <bbx/nav/gps_fix.hpp>
+#include <bbx/nav/query.hpp>
+
+namespace bbx::event {
+
+SpeedSeries speed_series(const nav::NavResult& result) {
+  SpeedSeries s;
+  s.t_s.reserve(result.smoothed.size());
+  for (const auto& x : result.smoothed) {
+    const auto v = nav::state_at(result, x.t_s);
+    if (!v) continue;
+    s.source = v->source;
+    s.t_s.push_back(v->t_s);
+    s.speed_kmh.push_back(v->speed_kmh);
+    s.speed_sigma_kmh.push_back(v->speed_sigma_kmh);
+  }
+  return s;
+}
+
+NavSpeed navigated_speed(std::span<const imu::ImuSample> samples, std::span<const parse::GpsRecord> gps,
+                         const vehicle::Mounting& mounting, const nav::NavParams& params,
+                         std::optional<double> recorded_gravity_mps2) {
+  NavSpeed out;
+  if (!mounting.valid) {
+    out.problem = "no valid mounting";
+    return out;
+  }
+  try {
+    const auto fixes = nav::gps_fixes(gps);
+    const nav::NavResult r = nav::navigate({samples, fixes.fixes, mounting.body_from_mpu, recorded_gravity_mps2}, params);
+    SpeedSeries s = speed_series(r);
+    for (std::size_t i = 0; i < s.t_s.size(); ++i)
+      if (!std::isfinite(s.speed_kmh[i]) || !std::isfinite(s.speed_sigma_kmh[i])) {
+        out.problem = "navigation gave a non-finite speed";
+        return out;
+      }
+    if (s.t_s.size() < 2) {
+      out.problem = "navigation gave fewer than 2 states";
+      return out;
+    }
+    out.series = std::move(s);
+  } catch (const std::exception& e) {
+    out.problem = std::string("navigation failed: ") + e.what();
+  }
+  return out;
+}
+
+}  // namespace bbx::event
