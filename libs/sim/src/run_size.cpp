@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 namespace bbx::sim {
 
