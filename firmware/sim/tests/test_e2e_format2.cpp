@@ -5,7 +5,7 @@
 #include <bbx/parse/dump.hpp>
 #include <bbx/rig/rig_run.hpp>
 #include <bbx/sim/scenario_json.hpp>
-#include <bbx/sim/simulate.hpp>
+#include <bbx/sim/offline_run.hpp>
 
 #include <gtest/gtest.h>
 
