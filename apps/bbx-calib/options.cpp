@@ -29,7 +29,7 @@ void declare_options(CLI::App& app, Options& o) {
   input_command(app, o, "factory", "self-tests, six-point, min/max and drift check from a dump's #[f f]# / #[l l]#", true)
       ->add_option("--field-uT", o.fit.field_uT, "expected local field (plausibility within x1.5)");
   input_command(app, o, "selftest", "IMU and AK8963 self-test verdicts (and drift) from a dump", false);
-  input_command(app, o, "gyro", "gyro bias from a static capture (eq. 2.10)", true)
+  input_command(app, o, "gyro", "gyro bias from a static capture (thesis 2.10)", true)
       ->add_option("--method", o.method, "mean | static-intervals")->default_str("mean");
   auto* accel = input_command(app, o, "accel", "accelerometer calibration from static poses", true);
   accel->add_option("--method", o.method, "six-point | lsq (auto model) | axis | misalignment")->default_str("lsq");

@@ -24,9 +24,9 @@ Calibration read_calibration_input(const io::Input& in) {
 std::string apply_command(const SampleInput& in, const io::Input& calib_file) {
   const Calibration c = read_calibration_input(calib_file);
   const auto out = apply_calibration(c, in.table.samples);
-  return "# bbx-calib apply: input " + in.path + " sha256 " + in.sha256 + ", calibration " +
-         calib_file.name + " sha256 " + calib_file.sha256 + "; frames: accel/gyro mpu, mag mag\n" +
-         write_sample_csv(out);
+  // The header is the CSV's first line (docs/bbx-parse.md "Reading imu.csv"): no provenance
+  // comment, so every CSV reader takes it with default options.
+  return write_sample_csv(out);
 }
 
 CommandResult import_command(const MatlabInputs& in, Calibration c, const ImportParams& p) {
