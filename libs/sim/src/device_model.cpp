@@ -20,7 +20,6 @@ namespace {
 using Eigen::Vector3d;
 constexpr double kDeg = bbx::imu::rad_per_deg;
 constexpr double kDt = 1.0 / internal_rate_hz;
-constexpr std::int64_t kDtUs = 1000;
 
 std::int16_t to_int16(double counts) {
   const double r = std::nearbyint(counts);  // round half to even (FE_TONEAREST): deterministic
