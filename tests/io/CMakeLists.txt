@@ -21,6 +21,11 @@ add_test(NAME robustness.suite
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE_DIR:bbx-parse>/..)
 set_tests_properties(robustness.suite PROPERTIES LABELS robustness TIMEOUT 180)
+if(BBX_SANITIZE)
+  # Under ASan the resident set includes shadow memory and quarantine, so the memory bound is
+  # measured in the plain build only (the script says it skipped that row); ASan is slower too.
+  set_tests_properties(robustness.suite PROPERTIES ENVIRONMENT BBX_SANITIZED=1 TIMEOUT 900)
+endif()
 add_test(NAME io.docs_match_outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_match_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE_DIR:bbx-parse>/..)

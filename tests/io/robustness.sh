@@ -167,7 +167,9 @@ fi
 # Needs the parser's diagnostic cap and bounded memory (helper parser's part of issue 9): probe
 # with 20,000 bad lines; without a cap every one is listed and the row cannot pass in time.
 { echo '#[bbx 1]#'; echo '#[m'; for i in $(seq 20000); do echo "x,$i *0000"; done; echo 'm]#'; } > "$W/probe.txt"
-if [ "$("$parse" "$W/probe.txt" -o "$out/probe" 2>&1 | grep -c ': error: ')" -lt 20000 ]; then
+if [ -n "${BBX_SANITIZED:-}" ]; then
+  echo "skip memory: sanitizer build (ASan's shadow memory is in the RSS); the bound is checked in the release build"
+elif [ "$("$parse" "$W/probe.txt" -o "$out/probe" 2>&1 | grep -c ': error: ')" -lt 20000 ]; then
   # Generated here, never committed: lines that almost parse.
   { echo '#[bbx 1]#'; echo '#[m'
     awk 'BEGIN{srand(7); for(i=0;i<3900000;i++){printf "%08x,%d,%d,%d *%04X\n", i, int(rand()*70000), -5, 3, int(rand()*65536)}}'
