@@ -1,4 +1,9 @@
 #include <bbx/parse/export.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <bbx/parse/imu_csv.hpp>
 
 #include <bbx/version.hpp>
@@ -99,8 +104,20 @@ Json opt_json(const std::optional<T>& v) {
 // Writes `path` completely or not at all: a temporary file next to it, renamed into place.
 template <class F>
 void write_file(const std::filesystem::path& path, F&& fill) {
-  std::filesystem::path tmp = path;
-  tmp += ".partial";
+  // The temporary name is created exclusively (O_EXCL), so a file this run did not create is
+  // never truncated or removed, whatever its name.
+  std::filesystem::path tmp;
+  for (unsigned attempt = 0;; ++attempt) {
+    tmp = path;
+    tmp += fmt::format(".partial-{}-{}", ::getpid(), attempt);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd >= 0) {
+      ::close(fd);
+      break;
+    }
+    if (errno != EEXIST || attempt > 100)
+      throw WriteError(fmt::format("{}: cannot create a temporary file", path.string()));
+  }
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (out) fill(out);
