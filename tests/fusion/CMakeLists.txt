@@ -19,7 +19,7 @@ gtest_discover_tests(bbx_fusion_tests PROPERTIES LABELS fusion DISCOVERY_TIMEOUT
 
 # Acceptance 3 needs the simulator (known truth) and bbx::calib to apply the calibration.
 if(TARGET bbx::sim AND TARGET bbx::calib)
-  add_executable(bbx_fusion_sim_tests sim_scenarios_test.cpp filter_comparison_test.cpp)
+  add_executable(bbx_fusion_sim_tests sim_scenarios_test.cpp filter_comparison_test.cpp rig_dumps_test.cpp)
   target_link_libraries(bbx_fusion_sim_tests PRIVATE bbx::fusion bbx::sim bbx::calib bbx::parse GTest::gtest_main)
   target_compile_definitions(bbx_fusion_sim_tests PRIVATE
     BBX_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../testdata")

@@ -73,19 +73,27 @@ TEST(BbxAhrs, RateOfTheHeadingCorrectionIsBounded) {
 }
 
 TEST(MagDisturbance, RejectsNormAndDipChangesAndAdoptsASteadyNewField) {
-  bbx::fusion::MagDisturbanceParams p;
+  const auto c = bbx::fusion::make_mag_disturbance_coeffs(bbx::fusion::MagDisturbanceParams{});
   bbx::fusion::MagReference ref;
-  const double dip = 66.0 / deg;
-  EXPECT_TRUE(bbx::fusion::classify_field(ref, 49.0, dip, 0.01, true, p));
-  EXPECT_FALSE(bbx::fusion::classify_field(ref, 49.0 * 1.2, dip, 0.01, true, p));
-  EXPECT_FALSE(bbx::fusion::classify_field(ref, 49.0, dip + 8.0 / deg, 0.01, true, p));
-  EXPECT_TRUE(bbx::fusion::classify_field(ref, 49.0 * 1.05, dip + 3.0 / deg, 0.01, true, p));
+  // A field of norm n and dip d: horizontal n cos d, downward n sin d.
+  const auto field = [&](double norm_uT, double dip_deg) {
+    return bbx::fusion::classify_field(ref, norm_uT * std::cos(dip_deg / deg),
+                                       norm_uT * std::sin(dip_deg / deg), 0.01, true, c);
+  };
+  EXPECT_TRUE(field(49.0, 66.0));
+  EXPECT_NEAR(ref.dip.dip_rad() * deg, 66.0, 1e-12);
+  EXPECT_FALSE(field(49.0 * 1.2, 66.0));  // norm off by 20 % (tolerance 10 %)
+  EXPECT_FALSE(field(49.0, 66.0 + 6.5));  // dip off by 6.5 deg (tolerance 6 deg)
+  EXPECT_FALSE(field(49.0, 66.0 - 6.5));
+  EXPECT_TRUE(field(49.0 * 1.05, 66.0 + 5.5));
+  EXPECT_TRUE(field(49.0 * 0.95, 66.0 - 5.5));
   bool accepted = false;
   int k = 0;
-  for (; k < 5000 && !accepted; ++k) accepted = bbx::fusion::classify_field(ref, 60.0, dip, 0.01, true, p);
+  for (; k < 5000 && !accepted; ++k) accepted = field(60.0, 66.0);
   EXPECT_TRUE(accepted);
-  EXPECT_NEAR(k * 0.01, p.new_ref_s, 0.05);
+  EXPECT_NEAR(k * 0.01, c.p.new_ref_s, 0.05);
   EXPECT_NEAR(ref.norm_uT, 60.0, 1e-9);
+  EXPECT_NEAR(ref.dip.dip_rad() * deg, 66.0, 1e-9);
 }
 
 TEST(BbxAhrs, ValidateNamesEveryBadParameter) {

@@ -22,12 +22,6 @@ using bbx::fusion::FilterKind;
 using bbx::fusion::FusionMode;
 using bbx::fusion::InitMode;
 
-double tilt_rms(const Errors& e, const std::vector<bool>& keep) {
-  std::vector<double> tilt(e.roll_deg.size());
-  for (std::size_t k = 0; k < tilt.size(); ++k) tilt[k] = std::hypot(e.roll_deg[k], e.pitch_deg[k]);
-  return rms(tilt, keep);
-}
-
 class SimVsMadgwick : public ::testing::TestWithParam<const char*> {};
 
 // Both filters start from the identity (the thesis's start); scored after 15 s, every sample.
@@ -41,13 +35,16 @@ TEST_P(SimVsMadgwick, HeadingAndTiltAtLeastAsGoodAsMadgwickMarg) {
   std::cout << GetParam() << " after 15 s: heading RMS Madgwick " << mad_heading << " deg, bbx "
             << own_heading << " deg; tilt RMS Madgwick " << mad_tilt << " deg, bbx " << own_tilt
             << " deg\n";
-  // Simulation 2 (bursts of 150 deg/s): bbx is better on both. Simulation 1 (clean poses, gyro
-  // scale and cross-axis errors uncalibrated): Madgwick's fast gain (beta 0.1 rad/s) removes
-  // the turns' gyro errors sooner than bbx's 4 s / 15 s time constants, so there bbx is only
-  // held to absolute bounds (issue 13 acceptance 2: not met on Simulation 1; see bench/README.md).
+  // Simulation 2 (bursts of 150 deg/s): bbx is better on both. Simulation 1 (3 s turns between
+  // rests, gyro scale and cross-axis errors uncalibrated): the turns leave tilt and heading
+  // errors that Madgwick's fast gain (beta 0.1 rad/s) removes within the turn, bbx only once at
+  // rest (rest_min_s, then rest_*_tau_s). Heading is held to Madgwick's figure within 2 %, tilt
+  // only to an absolute bound (issue 13 acceptance 2: tilt not met on Simulation 1; bench/README.md).
   if (std::string(GetParam()) == "simulation_2.json") {
     EXPECT_LE(own_heading, mad_heading);
     EXPECT_LE(own_tilt, mad_tilt);
+  } else {
+    EXPECT_LE(own_heading, 1.02 * mad_heading);
   }
   EXPECT_LT(own_heading, 1.0);
   EXPECT_LT(own_tilt, 0.5);
@@ -104,9 +101,10 @@ TEST_P(MagDisturbance, TiltDoesNotChangeAndHeadingStaysBounded) {
             << " deg during and 5 s after\n";
   EXPECT_LT(own_tilt, 1e-5);  // the magnetometer never tilts (rounding only)
   EXPECT_GT(mad_tilt, 0.2);   // the disturbance is real: Madgwick MARG tilts
-  // Rejected once the low-passed field leaves the tolerances; what leaks in before that moves
-  // the heading at most heading_max_rate_dps (2 deg/s) for well under a second.
-  EXPECT_LT(own_heading, before + 2.0);
+  // Rejected once the low-passed field leaves the tolerances; until then the heading moves at
+  // most heading_max_rate_dps (2 deg/s). The slowest case, 30 uT east on a 48 uT field: the
+  // 1 s low-pass (mag_lp_tau_s) passes the 10 % norm tolerance after ~1.4 s.
+  EXPECT_LT(own_heading, before + 2.0 * 1.5);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -60,17 +60,19 @@ bool BbxAhrs::update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3
                      (accel_mps2 - s.accel_lp_mps2).squaredNorm() < c.rest_accel2_mps4;
   s.still_s = still ? s.still_s + c.dt_s : 0.0;
   if (s.still_s < c.p.rest_min_s) {
-    s.rest_s = 0.0;
+    s.bias_support_s -= c.k_bias_forget * s.bias_support_s;
     return false;
   }
-  // At rest the gyro measures its bias (plus noise and the earth rate, ~0.004 deg/s).
-  s.rest_s += c.dt_s;
-  s.gyro_bias_rads += lp_gain(c.dt_s, c.p.rest_bias_tau_s, s.rest_s) * (gyro_rads - s.gyro_bias_rads);
+  // At rest the gyro measures its bias (plus noise and the earth rate, ~0.004 deg/s): running
+  // mean over all supporting rest time, at most rest_bias_tau_s.
+  s.bias_support_s += c.dt_s;
+  s.gyro_bias_rads += lp_gain(c.dt_s, c.p.rest_bias_tau_s, s.bias_support_s) * (gyro_rads - s.gyro_bias_rads);
   s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, c.bias_max_rads);
   return true;
 }
 
-bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& correction_e) {
+bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest,
+                           Eigen::Vector3d& correction_e) {
   const BbxAhrsCoeffs& c = coeffs_;
   const BbxAhrsParams& p = c.p;
   auto& s = state_;
@@ -79,7 +81,8 @@ bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& c
   // Low-pass in frame i, where gravity is (almost) constant and a bounded velocity makes the
   // linear acceleration average to zero; then rotate the filtered "up" onto z (about a
   // horizontal axis only).
-  const double k = s.t_s >= 0.5 * p.tilt_tau_s ? c.k_tilt : lp_gain(c.dt_s, 0.5 * p.tilt_tau_s, s.t_s);
+  double k = s.t_s >= 0.5 * p.tilt_tau_s ? c.k_tilt : lp_gain(c.dt_s, 0.5 * p.tilt_tau_s, s.t_s);
+  if (at_rest) k = std::max(k, c.k_tilt_rest);
   s.accel_i_lp1_mps2 += k * (i_from_f_ * accel_mps2 - s.accel_i_lp1_mps2);
   s.accel_i_lp2_mps2 += k * (s.accel_i_lp1_mps2 - s.accel_i_lp2_mps2);
   const Eigen::Vector3d a_e = nwu_from_i_ * s.accel_i_lp2_mps2;
@@ -93,32 +96,39 @@ bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& c
   return true;
 }
 
-bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, Eigen::Vector3d& correction_e) {
+bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest,
+                              Eigen::Vector3d& correction_e) {
   const BbxAhrsCoeffs& c = coeffs_;
   const BbxAhrsParams& p = c.p;
   auto& s = state_;
   // Low-pass in frame i (noise; the field is constant there), then the tests and the heading on
   // it. After a rejection the heading waits 3 low-pass time constants, until the disturbed
-  // samples have (95 %) left the low-pass.
+  // samples have (95 %) left the low-pass. (A shorter low-pass for the tests alone rejects a
+  // disturbance sooner but, on BROAD, rejects noise too: 0.2 s gave 2.11 deg, 1 s 1.96 deg.)
   const double k = s.t_s >= p.mag_lp_tau_s ? c.k_mag_lp : lp_gain(c.dt_s, p.mag_lp_tau_s, s.t_s);
   s.mag_i_lp_uT += k * (i_from_f_ * mag_uT - s.mag_i_lp_uT);
   // nwu_from_i_ is from before the tilt correction of this update: the heading uses the
   // horizontal components, which a small tilt step changes only to second order.
   const Eigen::Vector3d m_e = nwu_from_i_ * s.mag_i_lp_uT;
   const double h2 = m_e.x() * m_e.x() + m_e.y() * m_e.y();
-  const double norm2 = h2 + m_e.z() * m_e.z();
-  if (!(h2 > 0.0025 * norm2)) return false;  // field (almost) vertical: heading unobservable
+  if (!(h2 > 0.0025 * (h2 + m_e.z() * m_e.z()))) return false;  // field (almost) vertical
   const double h = std::sqrt(h2);
-  const bool accepted =
-      classify_field(s.mag, std::sqrt(norm2), std::atan2(-m_e.z(), h), c.dt_s, /*learn=*/true, p.mag);
+  const bool accepted = classify_field(s.mag, h, -m_e.z(), c.dt_s, /*learn=*/true, c.mag);
   s.mag_lp_s = accepted ? s.mag_lp_s + c.dt_s : 0.0;
   if (accepted && s.mag_lp_s < 3.0 * p.mag_lp_tau_s && s.t_s > s.mag_lp_s) return false;
   if (!accepted && s.mag.disturbed_s < p.mag_max_reject_s) return false;
   const double max_step = c.max_heading_step_rad * (accepted ? 1.0 : p.mag_rejected_rate_factor);
-  // Heading error: the horizontal field should point to magnetic north (+x of nwu).
-  const double psi = small_atan2(m_e.y(), m_e.x());
-  const double kh = s.t_s >= p.heading_tau_s ? c.k_heading : lp_gain(c.dt_s, p.heading_tau_s, s.t_s);
-  const double step = std::clamp(-psi * kh, -max_step, max_step);
+  // Gain: the running one (a running mean at the start), or the rest one if larger. cos_sat:
+  // the precomputed saturation angle, for the two constant gains at the full rate only.
+  double kh = c.k_heading, cos_sat = c.cos_heading_sat;
+  if (s.t_s < p.heading_tau_s) kh = lp_gain(c.dt_s, p.heading_tau_s, s.t_s), cos_sat = -2.0;
+  if (at_rest && c.k_heading_rest > kh) kh = c.k_heading_rest, cos_sat = c.cos_heading_sat_rest;
+  if (!accepted) cos_sat = -2.0;
+  // Heading error psi = atan2(m_e,y, m_e,x): the horizontal field should point to magnetic
+  // north (+x of nwu). Beyond the saturation angle the clamp leaves only its sign.
+  const double step = m_e.x() < cos_sat * h
+                          ? (m_e.y() >= 0.0 ? -max_step : max_step)
+                          : std::clamp(-small_atan2(m_e.y(), m_e.x()) * kh, -max_step, max_step);
   // Rz(step) to first order; renormalised at the end of the update.
   s.nwu_from_i = Eigen::Quaterniond(1.0, 0.0, 0.0, 0.5 * step) * s.nwu_from_i;
   // Vertical-axis bias from the accepted field's corrections only.
@@ -142,8 +152,8 @@ BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vecto
   i_from_f_ = s.i_from_f.toRotationMatrix();
   nwu_from_i_ = s.nwu_from_i.toRotationMatrix();
   Eigen::Vector3d correction_e = Eigen::Vector3d::Zero();
-  step.accel_used = correct_tilt(accel_mps2, correction_e);
-  if (use_mag && mag_uT.squaredNorm() > 0.0) step.mag_used = correct_heading(mag_uT, correction_e);
+  step.accel_used = correct_tilt(accel_mps2, step.at_rest, correction_e);
+  if (use_mag && mag_uT.squaredNorm() > 0.0) step.mag_used = correct_heading(mag_uT, step.at_rest, correction_e);
   // In motion the corrections' mean rate is the bias error (Mahony2008 (13)): horizontal axes
   // from the tilt, the vertical from an accepted field.
   if (!step.at_rest && coeffs_.k_motion_bias > 0.0 && s.t_s > coeffs_.p.tilt_tau_s &&

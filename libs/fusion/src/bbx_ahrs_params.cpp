@@ -22,6 +22,8 @@ std::vector<std::string> BbxAhrsParams::validate() const {
   std::vector<std::string> r;
   check(r, "tilt_tau_s", tilt_tau_s, 0.01, 1000.0);
   check(r, "heading_tau_s", heading_tau_s, 0.01, 1000.0);
+  check(r, "rest_tilt_tau_s", rest_tilt_tau_s, 0.01, 1000.0);
+  check(r, "rest_heading_tau_s", rest_heading_tau_s, 0.01, 1000.0);
   check(r, "heading_max_rate_dps", heading_max_rate_dps, 0.0, 180.0);
   if (accel_gate_mps2 != 0.0) check(r, "accel_gate_mps2", accel_gate_mps2, 0.0, 1000.0);
   check(r, "gravity_mps2", gravity_mps2, 9.7, 9.9, true);
@@ -30,6 +32,7 @@ std::vector<std::string> BbxAhrsParams::validate() const {
   check(r, "rest_lp_tau_s", rest_lp_tau_s, 0.0, 10.0);
   check(r, "rest_min_s", rest_min_s, 0.0, 60.0, true);
   check(r, "rest_bias_tau_s", rest_bias_tau_s, 0.01, 1000.0);
+  check(r, "bias_forget_s", bias_forget_s, 0.1, 1e6);
   if (motion_bias_tau_s != 0.0) check(r, "motion_bias_tau_s", motion_bias_tau_s, 1.0, 1e6);
   check(r, "bias_max_dps", bias_max_dps, 0.0, 90.0);
   check(r, "mag_lp_tau_s", mag_lp_tau_s, 0.0, 100.0);
@@ -49,16 +52,29 @@ BbxAhrsCoeffs make_bbx_ahrs_coeffs(const BbxAhrsParams& params, double sample_pe
     throw std::invalid_argument(text);
   }
   constexpr double rad_per_deg = 3.14159265358979323846 / 180.0;
-  BbxAhrsCoeffs c{sample_period_s, params};
+  BbxAhrsCoeffs c;
+  c.dt_s = sample_period_s;
+  c.p = params;
   c.k_tilt = std::min(1.0, sample_period_s / (0.5 * params.tilt_tau_s));
   c.k_heading = std::min(1.0, sample_period_s / params.heading_tau_s);
   c.k_mag_lp = std::min(1.0, sample_period_s / params.mag_lp_tau_s);
   c.k_rest_lp = std::min(1.0, sample_period_s / params.rest_lp_tau_s);
+  c.k_bias_forget = std::min(1.0, sample_period_s / params.bias_forget_s);
   c.k_motion_bias = params.motion_bias_tau_s > 0.0 ? sample_period_s / params.motion_bias_tau_s : 0.0;
   c.rest_gyro2_rads2 = std::pow(params.rest_gyro_dps * rad_per_deg, 2);
   c.rest_accel2_mps4 = params.rest_accel_mps2 * params.rest_accel_mps2;
   c.bias_max_rads = params.bias_max_dps * rad_per_deg;
   c.max_heading_step_rad = params.heading_max_rate_dps * rad_per_deg * sample_period_s;
+  c.k_tilt_rest = std::min(1.0, sample_period_s / (0.5 * params.rest_tilt_tau_s));
+  c.k_heading_rest = std::min(1.0, sample_period_s / params.rest_heading_tau_s);
+  // Saturation angle of the heading correction: |error| k > max step (no per-update atan2 then).
+  const auto cos_sat = [&](double k) {
+    const double angle = c.max_heading_step_rad / k;
+    return angle < 3.14159265358979323846 ? std::cos(angle) : -2.0;
+  };
+  c.cos_heading_sat = cos_sat(c.k_heading);
+  c.cos_heading_sat_rest = cos_sat(c.k_heading_rest);
+  c.mag = make_mag_disturbance_coeffs(params.mag);
   return c;
 }
 

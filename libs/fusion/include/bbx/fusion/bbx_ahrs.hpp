@@ -49,6 +49,15 @@ struct BbxAhrsParams {
   /// Nominal gravity [m/s^2], [9.7, 9.9]: the gate's reference.
   double gravity_mps2 = 9.80665;
 
+  /// Time constants of the inclination and heading corrections while at rest [s], (0.01, 1000]
+  /// (used when shorter than the running ones). At rest the accelerometer measures gravity
+  /// alone and the gyro adds nothing, so the only reason for a long time constant (averaging
+  /// out linear acceleration, and gyro-integrated heading during motion) is gone: the errors a
+  /// motion left behind (gyro scale and misalignment) are removed in seconds, the averaging of
+  /// sensor noise still takes many samples.
+  double rest_tilt_tau_s = 0.5;
+  double rest_heading_tau_s = 1.0;
+
   /// Rest detection: |gyro| below this [deg/s], (0, 90] ...
   double rest_gyro_dps = 2.0;
   /// ... and |accel - low-passed accel| below this [m/s^2], (0, 10] (low-pass time constant
@@ -56,10 +65,15 @@ struct BbxAhrsParams {
   double rest_accel_mps2 = 0.5;
   double rest_lp_tau_s = 0.5;
   /// ... for at least this long [s], [0, 60]: then the device is at rest.
-  double rest_min_s = 1.5;
-  /// Time constant of the gyro-bias low-pass at rest [s], (0.01, 1000]. At the start of each
-  /// rest the estimate is the running mean, so a short rest already gives a usable bias.
+  double rest_min_s = 0.5;
+  /// Longest averaging time of the gyro bias at rest [s], (0.01, 1000]. The estimate is the
+  /// running mean over the rest time that supports it (bias_support_s: all rests, forgotten
+  /// with bias_forget_s), so a rest right after a long one hardly moves it and the first rest
+  /// after a long motion already gives a usable bias; this caps the averaging for slow drifts.
   double rest_bias_tau_s = 3.0;
+  /// Time constant with which the support of the rest bias is forgotten in motion [s],
+  /// (0.1, 1e6]: the time over which the bias may drift (temperature) by its own noise.
+  double bias_forget_s = 100.0;
   /// Time constant with which the bias follows the corrections in motion [s], (1, 1e6] or 0 to
   /// estimate the bias only at rest. Shorter: faster bias tracking, more bias noise from
   /// accelerations and field errors.
@@ -87,9 +101,15 @@ struct BbxAhrsCoeffs {
   BbxAhrsParams p;
   // Derived once (per-update divisions and trigonometry are the cost, bench/README.md).
   double k_tilt = 0.0, k_heading = 0.0, k_mag_lp = 0.0, k_rest_lp = 0.0;  ///< dt / tau
+  double k_tilt_rest = 0.0, k_heading_rest = 0.0;                          ///< dt / tau at rest
+  double k_bias_forget = 0.0;                                              ///< dt / bias_forget_s
+  /// cos of the heading error beyond which k_heading (k_heading_rest) times the error exceeds
+  /// max_heading_step_rad, so only its sign matters; -2 if it never does.
+  double cos_heading_sat = -2.0, cos_heading_sat_rest = -2.0;
   double k_motion_bias = 0.0;  ///< dt / motion_bias_tau_s, 0 if off
   double rest_gyro2_rads2 = 0.0, rest_accel2_mps4 = 0.0;  ///< squared thresholds
   double bias_max_rads = 0.0, max_heading_step_rad = 0.0;
+  MagDisturbanceCoeffs mag;
 };
 
 /// Throws std::invalid_argument listing every reason if params or sample period are unusable.
@@ -114,7 +134,7 @@ struct BbxAhrsState {
   Eigen::Vector3d mag_i_lp_uT = Eigen::Vector3d::Zero();     ///< field in frame i, low-passed
   double mag_lp_s = 0.0;  ///< time the field has been accepted without a break
   double still_s = 0.0;  ///< how long the rest conditions have held
-  double rest_s = 0.0;   ///< time spent at rest in the current rest (after rest_min_s)
+  double bias_support_s = 0.0;  ///< rest time behind the bias estimate, forgotten in motion
   double t_s = 0.0;      ///< time since initialisation
   MagReference mag;
 };
@@ -143,8 +163,8 @@ class BbxAhrs {
   void initialise(const Eigen::Vector3d& accel, const Eigen::Vector3d& mag, bool use_mag);
   bool update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2);
   // Apply one correction each; add its rotation vector (earth frame) to correction_e.
-  bool correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& correction_e);
-  bool correct_heading(const Eigen::Vector3d& mag_uT, Eigen::Vector3d& correction_e);
+  bool correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest, Eigen::Vector3d& correction_e);
+  bool correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest, Eigen::Vector3d& correction_e);
 
   BbxAhrsCoeffs coeffs_;
   BbxAhrsState state_;

@@ -3,6 +3,10 @@
 // and dip angle (both independent of heading) are compared with a reference learned while the
 // field was accepted (Laidig & Seel 2023, section on magnetic disturbance rejection: norm and
 // dip tests). A rejected field that stays steady for long enough becomes the new reference.
+//
+// The dip is kept as a unit vector (cos dip, sin dip) in the vertical plane of the field, so the
+// test |dip - dip_ref| <= dip_tol is one dot product against cos(dip_tol) and no update needs
+// trigonometry (the filter's cost, bench/README.md).
 #include <string>
 #include <vector>
 
@@ -23,22 +27,39 @@ struct MagDisturbanceParams {
   [[nodiscard]] std::vector<std::string> validate() const;
 };
 
+/// Derived once from the parameters.
+struct MagDisturbanceCoeffs {
+  MagDisturbanceParams p;
+  double cos_dip_tol = 1.0;  ///< cos(dip_tol_deg)
+};
+
+/// Throws std::invalid_argument listing every reason if params are unusable.
+[[nodiscard]] MagDisturbanceCoeffs make_mag_disturbance_coeffs(const MagDisturbanceParams& params);
+
+/// Direction of a field in its vertical plane: (horizontal, downward) components / norm.
+struct DipDirection {
+  double cos_dip = 1.0;
+  double sin_dip = 0.0;  ///< positive when the field points below the horizon
+  [[nodiscard]] double dip_rad() const;  ///< for diagnostics (atan2)
+};
+
 /// Reference and disturbance state.
 struct MagReference {
   bool valid = false;
   double norm_uT = 0.0;
-  double dip_rad = 0.0;  ///< positive when the field points below the horizon
+  DipDirection dip;
   bool disturbed = false;
   double disturbed_s = 0.0;  ///< how long the current rejection has lasted [s]
   double candidate_norm_uT = 0.0;
-  double candidate_dip_rad = 0.0;
+  DipDirection candidate_dip;
   double candidate_s = 0.0;  ///< how long the rejected field stayed near its running mean [s]
 };
 
-/// One classification step of a field of norm_uT and dip_rad, dt_s after the previous one.
-/// `learn`: the reference may follow an accepted field (false e.g. under large acceleration,
-/// where the dip is computed with a doubtful tilt). Returns true if the field is accepted.
-bool classify_field(MagReference& ref, double norm_uT, double dip_rad, double dt_s, bool learn,
-                    const MagDisturbanceParams& params);
+/// One classification step of a field with horizontal component horizontal_uT (>= 0) and
+/// downward component down_uT, dt_s after the previous one. `learn`: the reference may follow
+/// an accepted field (false e.g. under large acceleration, where the dip is computed with a
+/// doubtful tilt). Returns true if the field is accepted.
+bool classify_field(MagReference& ref, double horizontal_uT, double down_uT, double dt_s, bool learn,
+                    const MagDisturbanceCoeffs& coeffs);
 
 }  // namespace bbx::fusion
