@@ -24,6 +24,15 @@ double small_atan2(double y, double x) {
   return std::atan2(y, x);
 }
 
+// Normalises a quaternion that is already near unit length (each update moves |q|^2 by
+// O((w T)^2)): one Newton step for 1 / sqrt(n2) (relative error 3/8 (n2 - 1)^2, below 4e-9),
+// exact normalisation only in the rare case of a larger deviation.
+void renormalise(Eigen::Quaterniond& q) {
+  const double n2 = q.squaredNorm();
+  if (std::abs(n2 - 1.0) < 1e-4) q.coeffs() *= 1.5 - 0.5 * n2;
+  else q.normalize();
+}
+
 Eigen::Vector3d clamp_abs(const Eigen::Vector3d& v, double limit) {
   return v.cwiseMax(-limit).cwiseMin(limit);
 }
@@ -86,13 +95,28 @@ bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest,
   s.accel_i_lp1_mps2 += k * (i_from_f_ * accel_mps2 - s.accel_i_lp1_mps2);
   s.accel_i_lp2_mps2 += k * (s.accel_i_lp1_mps2 - s.accel_i_lp2_mps2);
   const Eigen::Vector3d a_e = nwu_from_i_ * s.accel_i_lp2_mps2;
-  // The rotation taking unit u = a_e / |a_e| onto z: q ~ [1 + u.z, u x z] (no trigonometry).
-  const double inv = 1.0 / a_e.norm();
-  const double w = 1.0 + a_e.z() * inv, x = a_e.y() * inv, y = -a_e.x() * inv;
-  if (!(w > 1e-6)) return false;  // filtered "up" pointing down: cannot happen after the start
-  const double n = 1.0 / std::sqrt(w * w + x * x + y * y);
-  s.nwu_from_i = Eigen::Quaterniond(w * n, x * n, y * n, 0.0) * s.nwu_from_i;
-  correction_e += Eigen::Vector3d(2.0 * x * n, 2.0 * y * n, 0.0);  // ~ angle * axis
+  // The rotation taking a_e onto z, about the horizontal axis a_e x z. Within 30 deg of "up"
+  // (every update after the first few: each one removes the error, the next sees only what the
+  // low-pass moved since) its small-angle form [1, a_y / 2a_z, -a_x / 2a_z, 0]: one division,
+  // the angle right to second order, and what is left stays in a_e for the next update, so the
+  // fixed point (a_e on z) is exact. Renormalised at the end of the update.
+  const double ax = a_e.x(), ay = a_e.y(), az = a_e.z();
+  const double e2 = ax * ax + ay * ay;
+  double w = 1.0, x = 0.0, y = 0.0;
+  if (az > 0.0 && 3.0 * e2 < az * az) {
+    const double half_inv_z = 0.5 / az;
+    x = ay * half_inv_z;
+    y = -ax * half_inv_z;
+  } else {  // exact: q ~ [|a_e| + a_e,z, a_e x z], |q|^2 = 2 |a_e| (|a_e| + a_e,z)
+    const double norm_a = std::sqrt(e2 + az * az);
+    if (!(norm_a + az > 1e-6 * norm_a)) return false;  // "up" pointing down: only at the start
+    const double n = 1.0 / std::sqrt(2.0 * norm_a * (norm_a + az));
+    w = (norm_a + az) * n;
+    x = ay * n;
+    y = -ax * n;
+  }
+  s.nwu_from_i = Eigen::Quaterniond(w, x, y, 0.0) * s.nwu_from_i;
+  correction_e += Eigen::Vector3d(2.0 * x, 2.0 * y, 0.0);  // ~ angle * axis
   return true;
 }
 
@@ -148,7 +172,8 @@ BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vecto
   step.at_rest = update_rest(gyro_rads, accel_mps2);
   // Strapdown integration of the bias-corrected gyro, i_from_f <- i_from_f (x) [1, w dt / 2].
   const Eigen::Vector3d half = (0.5 * dt) * (gyro_rads - s.gyro_bias_rads);
-  s.i_from_f = (s.i_from_f * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z())).normalized();
+  s.i_from_f = s.i_from_f * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z());
+  renormalise(s.i_from_f);
   i_from_f_ = s.i_from_f.toRotationMatrix();
   nwu_from_i_ = s.nwu_from_i.toRotationMatrix();
   Eigen::Vector3d correction_e = Eigen::Vector3d::Zero();
@@ -161,7 +186,7 @@ BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vecto
     s.gyro_bias_rads -= (coeffs_.k_motion_bias / dt) * (s.nwu_from_f.conjugate() * correction_e);
     s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, coeffs_.bias_max_rads);
   }
-  s.nwu_from_i.normalize();
+  renormalise(s.nwu_from_i);
   s.nwu_from_f = s.nwu_from_i * s.i_from_f;
   s.t_s += dt;
   return step;

@@ -22,10 +22,12 @@ bool near(double norm_uT, const DipDirection& dip, double ref_norm_uT, const Dip
 }
 
 // Moves the unit vector d towards `to` by the fraction k and renormalises: a low-pass of the
-// angle, exact to first order in the (small, within tolerance) difference.
+// angle, exact to first order in the (small, within tolerance) difference. The length moves by
+// O(k angle^2): one Newton step for 1 / sqrt, exact only for a larger deviation.
 void blend(DipDirection& d, const DipDirection& to, double k) {
   const double c = d.cos_dip + k * (to.cos_dip - d.cos_dip), s = d.sin_dip + k * (to.sin_dip - d.sin_dip);
-  const double inv = 1.0 / std::sqrt(c * c + s * s);
+  const double n2 = c * c + s * s;
+  const double inv = std::abs(n2 - 1.0) < 1e-4 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
   d.cos_dip = c * inv;
   d.sin_dip = s * inv;
 }
