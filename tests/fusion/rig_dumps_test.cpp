@@ -52,7 +52,8 @@ TEST_P(RigDumps, HeadingAndTiltAtLeastAsGoodAsMadgwickMarg) {
     rest.push_back(state.gyro_in_mpu_rads.norm() < 1e-9);
   }
 
-  // Both filters from the identity, scored after 15 s (as the thesis's simulations).
+  // Both filters from the identity, scored after 15 s (as the thesis's simulations). Tilt is
+  // the inclination error (angle between the verticals): the dumps include a rollover.
   const auto score = [&](FilterKind filter) {
     bbx::fusion::FuseParams p;
     p.mode = bbx::fusion::FusionMode::marg;
@@ -62,7 +63,7 @@ TEST_P(RigDumps, HeadingAndTiltAtLeastAsGoodAsMadgwickMarg) {
     const Errors err = orientation_errors(bbx::fusion::fuse(samples, p), truth, t_s, rest,
                                           scenario.earth.declination_deg);
     const auto keep = window(err, t_s.front() + 15.0, t_s.back() + 1.0, false);
-    return Scores{rms(err.heading_deg, keep), tilt_rms(err, keep)};
+    return Scores{rms(err.heading_deg, keep), rms(err.inclination_deg, keep)};
   };
   const Scores mad = score(FilterKind::madgwick), own = score(FilterKind::bbx);
   std::cout << name << " (" << samples.size() << " samples): heading RMS Madgwick " << mad.heading_deg

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the simulator-based fusion tests: simulate a bundled scenario, calibrate it with the
 // simulator's true device errors, fuse, and express the errors against the simulator's truth.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ inline double wrap_deg(double a) {
 
 struct Errors {
   std::vector<double> t_s, heading_deg, roll_deg, pitch_deg;
+  /// Angle between the true and the estimated vertical (BROAD's inclination error), valid at any
+  /// attitude (Euler roll / pitch differences are not, e.g. upside down).
+  std::vector<double> inclination_deg;
   std::vector<bool> rest;
 };
 
@@ -86,6 +90,7 @@ inline Errors orientation_errors(const bbx::fusion::FusionResult& r,
     const Eigen::Matrix3d err = fused * true_nwu_from_f.transpose();
     out.t_s.push_back(t_s[k]);
     out.heading_deg.push_back(std::atan2(err(1, 0), err(0, 0)) * deg);
+    out.inclination_deg.push_back(std::acos(std::clamp(err(2, 2), -1.0, 1.0)) * deg);
     const auto e_true = bbx::fusion::euler_zyx_deg(Eigen::Quaterniond(true_nwu_from_f));
     out.roll_deg.push_back(wrap_deg(r.samples[k].euler.roll_deg - e_true.roll_deg));
     out.pitch_deg.push_back(wrap_deg(r.samples[k].euler.pitch_deg - e_true.pitch_deg));
