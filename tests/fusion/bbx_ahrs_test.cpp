@@ -39,6 +39,35 @@ TEST(BbxAhrs, EstimatesTheGyroBiasAtRestAndHoldsTheAttitude) {
   EXPECT_LT(f.state().nwu_from_f.angularDistance(s.nwu_from_f) * deg, 0.1);
 }
 
+// The rest bias is a running mean over all supporting rest time: a new rest that starts with a
+// small residual rate (handling, below the rest thresholds) hardly moves a bias learned in an
+// earlier rest. (Restarting the mean at each rest set the bias to that residual.)
+TEST(BbxAhrs, ANewRestKeepsTheBiasOfAnEarlierRest) {
+  const Static s0 = at_rest(4.0, -6.0, 10.0);
+  const Eigen::Vector3d bias(0.004, -0.006, 0.008);         // rad/s: the truth
+  const Eigen::Vector3d residual(0.0, 0.0, 1.0 / deg);       // 1 deg/s, below rest_gyro_dps
+  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  for (int k = 0; k < 2000; ++k) f.update(bias, s0.accel_mps2, s0.mag_uT, true);  // 20 s rest
+  ASSERT_LT((f.state().gyro_bias_rads - bias).norm(), 1e-6);
+  // 5 s turn about the vertical at 30 deg/s (consistent accelerometer and field) ...
+  const double rate = 30.0 / deg;
+  Eigen::Quaterniond q = s0.nwu_from_f;
+  for (int k = 0; k < 500; ++k) {
+    q = Eigen::AngleAxisd(rate * 0.01, Eigen::Vector3d::UnitZ()) * q;
+    const Eigen::Vector3d w_f = q.conjugate() * Eigen::Vector3d(0.0, 0.0, rate);
+    f.update(w_f + bias, q.conjugate() * Eigen::Vector3d(0.0, 0.0, 9.81),
+             q.conjugate() * Eigen::Vector3d(20.0, 0.0, -45.0), true);
+  }
+  // ... then still, but the first 0.8 s with a residual rate (0.5 s to detect rest, 0.3 s used).
+  const Eigen::Vector3d accel = q.conjugate() * Eigen::Vector3d(0.0, 0.0, 9.81);
+  const Eigen::Vector3d mag = q.conjugate() * Eigen::Vector3d(20.0, 0.0, -45.0);
+  bool at_rest = false;
+  for (int k = 0; k < 80; ++k) at_rest = f.update(bias + residual, accel, mag, true).at_rest;
+  EXPECT_TRUE(at_rest);
+  // A low-pass of rest_bias_tau_s (3 s) over 0.3 s: about 10 % of the residual, not all of it.
+  EXPECT_LT((f.state().gyro_bias_rads - bias).norm(), 0.15 * residual.norm());
+}
+
 TEST(BbxAhrs, TheMagnetometerNeverTilts) {
   const Static s = at_rest(5.0, 8.0, 0.0);
   BbxAhrs f(BbxAhrsParams{}, 0.01);
