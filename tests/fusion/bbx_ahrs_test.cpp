@@ -68,9 +68,19 @@ TEST(BbxAhrs, ANewRestKeepsTheBiasOfAnEarlierRest) {
   EXPECT_LT((f.state().gyro_bias_rads - bias).norm(), 0.15 * residual.norm());
 }
 
+// The next two turn the field under a still device, which at rest is a disturbance (the field
+// may not turn in frame i; FieldTurningAtRestIsRejected): rest detection is held off (60 s),
+// and so is the motion bias, so that only the heading correction turns the attitude.
+BbxAhrsParams no_rest() {
+  BbxAhrsParams p;
+  p.rest_min_s = 60.0;
+  p.motion_bias_tau_s = 0.0;
+  return p;
+}
+
 TEST(BbxAhrs, TheMagnetometerNeverTilts) {
   const Static s = at_rest(5.0, 8.0, 0.0);
-  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  BbxAhrs f(no_rest(), 0.01);
   for (int k = 0; k < 500; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
   const auto before = bbx::fusion::euler_zyx_deg(f.state().nwu_from_f);
   // A field turned 60 deg about the vertical (same norm and dip: accepted): heading follows,
@@ -87,7 +97,7 @@ TEST(BbxAhrs, TheMagnetometerNeverTilts) {
 
 TEST(BbxAhrs, RateOfTheHeadingCorrectionIsBounded) {
   const Static s = at_rest(0.0, 0.0, 0.0);
-  BbxAhrsParams p;
+  const BbxAhrsParams p = no_rest();
   BbxAhrs f(p, 0.01);
   for (int k = 0; k < 500; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
   // The field turns 90 deg at once (the low-passed field passes through a shorter vector, so it
@@ -99,6 +109,24 @@ TEST(BbxAhrs, RateOfTheHeadingCorrectionIsBounded) {
   const double moved = std::abs(bbx::fusion::euler_zyx_deg(f.state().nwu_from_f).yaw_deg - yaw0);
   EXPECT_LE(moved, p.heading_max_rate_dps * 10.0 + 1e-6);
   EXPECT_GT(moved, p.heading_max_rate_dps * 10.0 * 0.99);
+}
+
+// At rest the field may not turn in frame i: a field turned by 20 deg about the vertical (norm
+// and dip unchanged, so the norm / dip test accepts it) leaves the heading where the gyro holds it.
+TEST(BbxAhrs, FieldTurningAtRestIsRejected) {
+  const Static s = at_rest(3.0, -2.0, 40.0);
+  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  for (int k = 0; k < 1000; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
+  const double yaw0 = bbx::fusion::euler_zyx_deg(f.state().nwu_from_f).yaw_deg;
+  const Eigen::Vector3d turned =
+      s.nwu_from_f.conjugate() * (Eigen::AngleAxisd(20.0 / deg, Eigen::Vector3d::UnitZ()) *
+                                  (s.nwu_from_f * s.mag_uT));
+  bool used = true;
+  for (int k = 0; k < 3000; ++k) used = f.update(Eigen::Vector3d::Zero(), s.accel_mps2, turned, true).mag_used;
+  EXPECT_FALSE(used);
+  // What leaks in while the 1 s low-pass passes the 6 deg tolerance (0.36 s of the 20 deg step)
+  // at up to heading_max_rate_dps (2 deg/s): at most 0.72 deg, instead of following by 20.
+  EXPECT_NEAR(bbx::fusion::euler_zyx_deg(f.state().nwu_from_f).yaw_deg, yaw0, 0.8);
 }
 
 TEST(MagDisturbance, RejectsNormAndDipChangesAndAdoptsASteadyNewField) {

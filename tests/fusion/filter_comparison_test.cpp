@@ -101,10 +101,10 @@ TEST_P(MagDisturbance, TiltDoesNotChangeAndHeadingStaysBounded) {
             << " deg during and 5 s after\n";
   EXPECT_LT(own_tilt, 1e-5);  // the magnetometer never tilts (rounding only)
   EXPECT_GT(mad_tilt, 0.2);   // the disturbance is real: Madgwick MARG tilts
-  // Rejected once the low-passed field leaves the tolerances; until then the heading moves at
-  // most heading_max_rate_dps (2 deg/s). The slowest case, 30 uT east on a 48 uT field: the
-  // 1 s low-pass (mag_lp_tau_s) passes the 10 % norm tolerance after ~1.4 s.
-  EXPECT_LT(own_heading, before + 2.0 * 1.5);
+  // Rejected once the low-passed field leaves the tolerances (at rest also once it turns in
+  // frame i by more than the dip tolerance); until then the heading moves at most
+  // heading_max_rate_dps (2 deg/s) for well under a second.
+  EXPECT_LT(own_heading, before + 2.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(

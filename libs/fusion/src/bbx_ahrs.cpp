@@ -120,6 +120,26 @@ bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest,
   return true;
 }
 
+bool BbxAhrs::field_still_at_rest() {
+  auto& s = state_;
+  if (s.rest_mag_s == 0.0) s.rest_mag_i_uT = s.mag_i_lp_uT;
+  // The angle between the horizontal parts (in frame i, about its vertical u) of the low-passed
+  // field and of its mean over this rest, against the dip tolerance: a disturbance that turns
+  // the field is caught long before its norm changes (3D angles shrink by cos dip).
+  const Eigen::Vector3d u = nwu_from_i_.row(2).transpose();
+  const Eigen::Vector3d now = s.mag_i_lp_uT - s.mag_i_lp_uT.dot(u) * u;
+  const Eigen::Vector3d ref = s.rest_mag_i_uT - s.rest_mag_i_uT.dot(u) * u;
+  const double dot = now.dot(ref);
+  const double n2 = now.squaredNorm() * ref.squaredNorm();
+  if (!(dot > 0.0 && dot * dot >= coeffs_.mag.cos_dip_tol * coeffs_.mag.cos_dip_tol * n2)) {
+    s.mag_lp_s = 0.0;  // as a rejection: the heading waits for the low-pass to clear
+    return false;
+  }
+  s.rest_mag_s += coeffs_.dt_s;
+  s.rest_mag_i_uT += (coeffs_.dt_s / s.rest_mag_s) * (s.mag_i_lp_uT - s.rest_mag_i_uT);
+  return true;
+}
+
 bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest,
                               Eigen::Vector3d& correction_e) {
   const BbxAhrsCoeffs& c = coeffs_;
@@ -136,6 +156,8 @@ bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest,
   const Eigen::Vector3d m_e = nwu_from_i_ * s.mag_i_lp_uT;
   const double h2 = m_e.x() * m_e.x() + m_e.y() * m_e.y();
   if (!(h2 > 0.0025 * (h2 + m_e.z() * m_e.z()))) return false;  // field (almost) vertical
+  if (!at_rest) s.rest_mag_s = 0.0;
+  else if (!field_still_at_rest()) return false;
   const double h = std::sqrt(h2);
   const bool accepted = classify_field(s.mag, h, -m_e.z(), c.dt_s, /*learn=*/true, c.mag);
   s.mag_lp_s = accepted ? s.mag_lp_s + c.dt_s : 0.0;

@@ -36,6 +36,7 @@ BbxAhrsState bbx_pass(const AlignedInputs& in, const BbxAhrsParams& params, doub
 BbxAhrsState reversed(BbxAhrsState s) {
   s.gyro_bias_rads = -s.gyro_bias_rads;
   s.still_s = 0.0;
+  s.rest_mag_s = 0.0;
   return s;
 }
 

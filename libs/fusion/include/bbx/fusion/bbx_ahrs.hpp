@@ -133,6 +133,10 @@ struct BbxAhrsState {
   Eigen::Vector3d accel_lp_mps2 = Eigen::Vector3d::Zero();  ///< in F, for rest detection
   Eigen::Vector3d mag_i_lp_uT = Eigen::Vector3d::Zero();     ///< field in frame i, low-passed
   double mag_lp_s = 0.0;  ///< time the field has been accepted without a break
+  /// Field in frame i averaged over the current rest (running mean) and the time behind it: at
+  /// rest the field may not turn in frame i (no rotation the gyro saw), so a turn is a disturbance.
+  Eigen::Vector3d rest_mag_i_uT = Eigen::Vector3d::Zero();
+  double rest_mag_s = 0.0;
   double still_s = 0.0;  ///< how long the rest conditions have held
   double bias_support_s = 0.0;  ///< rest time behind the bias estimate, forgotten in motion
   double t_s = 0.0;      ///< time since initialisation
@@ -165,6 +169,8 @@ class BbxAhrs {
   // Apply one correction each; add its rotation vector (earth frame) to correction_e.
   bool correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest, Eigen::Vector3d& correction_e);
   bool correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest, Eigen::Vector3d& correction_e);
+  // At rest: false (and the field treated as rejected) if it turned in frame i.
+  bool field_still_at_rest();
 
   BbxAhrsCoeffs coeffs_;
   BbxAhrsState state_;
