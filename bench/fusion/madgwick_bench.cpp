@@ -32,56 +32,75 @@ const Inputs& inputs() {
   return in;
 }
 
-void BM_MadgwickImuUpdate(benchmark::State& state) {
-  const Inputs& in = inputs();
-  bbx::fusion::Madgwick filter(bbx::fusion::MadgwickParams{}, 0.01);
+// Times one update per iteration, cycling through the 4096 inputs.
+template <class Filter, class Step>
+void cycle(benchmark::State& state, const Inputs& in, Filter& filter, Step step) {
   std::size_t k = 0;
   for (auto _ : state) {
-    filter.update_imu(in.gyro[k], in.accel[k]);
+    step(filter, in.gyro[k], in.accel[k], in.mag[k]);
     k = (k + 1) & 4095;
     benchmark::DoNotOptimize(filter.state());
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+const auto madgwick_marg = [](auto& f, const auto& g, const auto& a, const auto& m) { f.update_marg(g, a, m); };
+const auto bbx_or_mahony = [](auto& f, const auto& g, const auto& a, const auto& m) { f.update(g, a, m, true); };
+
+void BM_MadgwickImuUpdate(benchmark::State& state) {
+  bbx::fusion::Madgwick filter(bbx::fusion::MadgwickParams{}, 0.01);
+  cycle(state, inputs(), filter, [](auto& f, const auto& g, const auto& a, const auto&) { f.update_imu(g, a); });
+}
 BENCHMARK(BM_MadgwickImuUpdate);
 
 void BM_MadgwickMargUpdate(benchmark::State& state) {
-  const Inputs& in = inputs();
   bbx::fusion::Madgwick filter(bbx::fusion::MadgwickParams{}, 0.01);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    filter.update_marg(in.gyro[k], in.accel[k], in.mag[k]);
-    k = (k + 1) & 4095;
-    benchmark::DoNotOptimize(filter.state());
-  }
-  state.SetItemsProcessed(state.iterations());
+  cycle(state, inputs(), filter, madgwick_marg);
 }
 BENCHMARK(BM_MadgwickMargUpdate);
 
 // Issue 13, acceptance 3: the bbx filter's update (9-axis), goal <= 2x BM_MadgwickMargUpdate.
 void BM_BbxMargUpdate(benchmark::State& state) {
-  const Inputs& in = inputs();
   bbx::fusion::BbxAhrs filter(bbx::fusion::BbxAhrsParams{}, 0.01);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    filter.update(in.gyro[k], in.accel[k], in.mag[k], true);
-    k = (k + 1) & 4095;
-    benchmark::DoNotOptimize(filter.state());
-  }
-  state.SetItemsProcessed(state.iterations());
+  cycle(state, inputs(), filter, bbx_or_mahony);
 }
 BENCHMARK(BM_BbxMargUpdate);
 
+// Consistent inputs (no noise): a device tilted 20 deg turning about the vertical once per 4096
+// samples (8.8 deg/s, so the cycle is seamless), gravity and a 66 deg dip field. The filters
+// converge, so bbx takes its usual path (small heading error, small-angle tilt step) rather
+// than the saturated one the random inputs above drive it into.
+const Inputs& turning_inputs() {
+  static const Inputs in = [] {
+    Inputs r;
+    const double dt = 0.01, rate = 2.0 * 3.14159265358979323846 / (4096 * dt);
+    const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.35, Eigen::Vector3d(1.0, 1.0, 0.0).normalized()));
+    for (int k = 0; k < 4096; ++k) {
+      const Eigen::Quaterniond q = Eigen::AngleAxisd(rate * dt * k, Eigen::Vector3d::UnitZ()) * tilt;
+      r.gyro.push_back(q.conjugate() * Eigen::Vector3d(0.0, 0.0, rate));
+      r.accel.push_back(q.conjugate() * Eigen::Vector3d(0.0, 0.0, 9.81));
+      r.mag.push_back(q.conjugate() * Eigen::Vector3d(20.0, 0.0, -45.0));
+    }
+    return r;
+  }();
+  return in;
+}
+
+void BM_MadgwickMargUpdateTurning(benchmark::State& state) {
+  bbx::fusion::Madgwick filter(bbx::fusion::MadgwickParams{}, 0.01);
+  cycle(state, turning_inputs(), filter, madgwick_marg);
+}
+BENCHMARK(BM_MadgwickMargUpdateTurning);
+
+void BM_BbxMargUpdateTurning(benchmark::State& state) {
+  bbx::fusion::BbxAhrs filter(bbx::fusion::BbxAhrsParams{}, 0.01);
+  cycle(state, turning_inputs(), filter, bbx_or_mahony);
+}
+BENCHMARK(BM_BbxMargUpdateTurning);
+
 void BM_MahonyMargUpdate(benchmark::State& state) {
-  const Inputs& in = inputs();
   bbx::fusion::Mahony filter(bbx::fusion::MahonyParams{}, 0.01);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    filter.update(in.gyro[k], in.accel[k], in.mag[k], true);
-    k = (k + 1) & 4095;
-    benchmark::DoNotOptimize(filter.state());
-  }
-  state.SetItemsProcessed(state.iterations());
+  cycle(state, inputs(), filter, bbx_or_mahony);
 }
 BENCHMARK(BM_MahonyMargUpdate);
 
