@@ -12,8 +12,11 @@
 //  - heading: the horizontal part of the magnetometer, in the earth frame, is compared with
 //    magnetic north; the estimate is rotated about the vertical only, so the magnetometer never
 //    tilts the attitude.
-//  - bias: at rest, a low-pass of the gyro; in motion, the integral of the corrections (only the
-//    axes each sensor observes: horizontal from the accelerometer, vertical from the magnetometer).
+//  - bias: at rest, the running mean of the gyro over all supporting rest time; in motion, the
+//    integral of the corrections (only the axes each sensor observes: horizontal from the
+//    accelerometer, vertical from the magnetometer).
+//  - at rest: shorter time constants (no linear acceleration to average out), and the field
+//    may not turn in frame i (the gyro saw no rotation), else it is a disturbance.
 //
 // Split as Params (tuning, rate independent) / Coeffs (derived once for a sample period) /
 // State (everything that evolves; restorable). The quaternion is nwu_from_f as Madgwick's
