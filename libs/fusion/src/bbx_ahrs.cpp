@@ -148,7 +148,8 @@ bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest,
   // Low-pass in frame i (noise; the field is constant there), then the tests and the heading on
   // it. After a rejection the heading waits 3 low-pass time constants, until the disturbed
   // samples have (95 %) left the low-pass. (A shorter low-pass for the tests alone rejects a
-  // disturbance sooner but, on BROAD, rejects noise too: 0.2 s gave 2.11 deg, 1 s 1.96 deg.)
+  // disturbance sooner but, on BROAD, rejects noise too: 0.2 s gave 2.11 deg, 1 s 1.96 deg, both
+  // measured before the rest test below existed.)
   const double k = s.t_s >= p.mag_lp_tau_s ? c.k_mag_lp : lp_gain(c.dt_s, p.mag_lp_tau_s, s.t_s);
   s.mag_i_lp_uT += k * (i_from_f_ * mag_uT - s.mag_i_lp_uT);
   // nwu_from_i_ is from before the tilt correction of this update: the heading uses the
