@@ -80,7 +80,7 @@ struct BbxAhrsParams {
   /// Time constant with which the bias follows the corrections in motion [s], (1, 1e6] or 0 to
   /// estimate the bias only at rest. Shorter: faster bias tracking, more bias noise from
   /// accelerations and field errors.
-  double motion_bias_tau_s = 300.0;
+  double motion_bias_tau_s = 1000.0;
   /// Largest bias estimate per axis [deg/s], (0, 90]: the plausibility limit of the estimate.
   double bias_max_dps = 2.0;
 
