@@ -62,7 +62,9 @@ int main(int argc, char** argv) {
       for (const auto& p : mounting.problems) bbx::app::error("bbx-event", "mounting: " + p);
       throw bbx::io::Failure(ExitCode::invalid, "the mounting cannot be used; give --mounting FILE|identity|seed");
     }
-    bbx::event::Analysis a = bbx::event::analyze(samples, dump.gps.records, info, mounting);
+    bbx::event::EventParams params;
+    if (!calib.accel.calibrated) params.accel_scale_sigma = bbx::event::uncalibrated_accel_scale_sigma;
+    bbx::event::Analysis a = bbx::event::analyze(samples, dump.gps.records, info, mounting, params);
     for (auto& s : assumed) a.limitations.push_back(s);
     if (calib_path.empty()) a.limitations.emplace_back("no calibration file: datasheet scale, sensor offsets uncorrected");
     else a.limitations.push_back(fmt::format("calibration: {}", calib_path));

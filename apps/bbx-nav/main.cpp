@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   app.add_option("--meta", meta_path, "sidecar JSON (default: output with .json)");
   app.add_option("--declination", p.declination_deg, "declination override, deg east (default IGRF-13)");
   app.add_option("--gravity", p.gravity_mps2, "local gravity override, m/s^2");
-  app.add_option("--gps-latency", p.gps_latency_s, "GPS epoch to record delay, s");
+  app.add_option("--gps-latency", p.gps_latency_s, "override the parser's GPS fix time: fix = record stamp - this, s");
   app.add_flag("--no-mag", no_mag, "do not use the magnetometer heading");
   return bbx::app::run(app, argc, argv, [&] {
     using bbx::io::ExitCode;

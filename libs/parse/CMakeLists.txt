@@ -8,6 +8,7 @@ add_library(bbx_parse
   src/export.cpp
   src/framing.cpp
   src/gps_decode.cpp
+  src/gps_fix_time.cpp
   src/gps_log.cpp
   src/gps_records.cpp
   src/grammar.cpp

@@ -4,10 +4,4 @@ add_executable(bbx_equations_tests equations_test.cpp)
 target_link_libraries(bbx_equations_tests PRIVATE GTest::gtest GTest::gtest_main)
 target_compile_definitions(bbx_equations_tests PRIVATE BBX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bbx_target_warnings(bbx_equations_tests)
-# GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s <regex> automaton when built
-# with -fsanitize=address at -O2 (std::function move in _State); the warning is in the standard
-# library, not in this file, so it is turned off for this target only.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(bbx_equations_tests PRIVATE -Wno-maybe-uninitialized)
-endif()
 gtest_discover_tests(bbx_equations_tests PROPERTIES LABELS equations DISCOVERY_TIMEOUT 60)

@@ -20,7 +20,7 @@ TEST_P(Drives, AccuracyAgainstTruth) {
   const auto f = navtest::compare(d, r.forward);
   const auto mw = navtest::madgwick_tilt(d);
   std::cout << navtest::describe("smoothed", s) << "\n" << navtest::describe("forward ", f) << "\n"
-            << "gps fixes alone: " << navtest::gps_position_rms_m(d, navtest::sim_params().gps_latency_s) << " m rms\n"
+            << "gps fixes alone: " << navtest::gps_position_rms_m(d) << " m rms\n"
             << "madgwick: roll " << mw.roll_rms_deg << "/" << mw.roll_max_deg << " pitch " << mw.pitch_rms_deg
             << "/" << mw.pitch_max_deg << "\n";
   for (const auto& c : r.counts) std::cout << "  " << c.name << " " << c.accepted << "/" << c.rejected << "\n";
@@ -33,7 +33,7 @@ TEST_P(Drives, AccuracyAgainstTruth) {
   EXPECT_LE(s.speed_max_kmh, 1.0);
   // The simulated receiver's error is a 30 s Gauss-Markov process (1.5 m per axis): it cannot be
   // averaged away inside one drive, so the bound is 3 m or the fixes' own RMS if that is larger.
-  const double gps_rms = navtest::gps_position_rms_m(d, navtest::sim_params().gps_latency_s);
+  const double gps_rms = navtest::gps_position_rms_m(d);
   EXPECT_LE(s.position_rms_m, std::max(3.0, gps_rms));
   // Acceptance 2: the smoother's speed beats the forward filter's.
   EXPECT_LE(s.speed_rms_kmh, f.speed_rms_kmh);

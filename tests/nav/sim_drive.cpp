@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <bbx/calib/imu_model.hpp>
+#include <bbx/parse/records.hpp>
 #include <bbx/fusion/fuse.hpp>
 #include <bbx/nav/geomagnetic.hpp>
 #include <bbx/nav/wgs84.hpp>
@@ -71,6 +72,7 @@ std::vector<bbx::nav::GpsFix> firmware1_gps(const bbx::sim::SimResult& sim, cons
       bbx::nav::GpsFix g;
       const double end_s = n.t_s + static_cast<double>(n.text.size()) * 10.0 / s.gps.baud;
       g.t_record_s = std::floor(end_s / period) * period;  // last sample written when stored
+      g.t_fix_s = g.t_record_s - bbx::parse::format1_record_fix_delay_s;  // the parser's format-1 rule
       g.valid = f[2] == "A";
       g.lat_deg = angle(f[3], f[4], 2);
       g.lon_deg = angle(f[5], f[6], 3);
@@ -179,13 +181,13 @@ Metrics madgwick_tilt(const Drive& d, double t_from_s) {
   return m;
 }
 
-double gps_position_rms_m(const Drive& d, double latency_s, double t_from_s) {
+double gps_position_rms_m(const Drive& d, double t_from_s) {
   const auto& g = d.scenario.gps;
   const bbx::nav::LocalFrame frame(g.origin_lat_deg, g.origin_lon_deg, g.origin_alt_m);
   double s2 = 0;
   std::size_t n = 0;
   for (const auto& f : d.gps) {
-    const double te = f.t_record_s - latency_s;
+    const double te = f.t_fix_s;
     if (!f.valid || !f.lat_deg || te < t_from_s) continue;
     const auto k = static_cast<std::size_t>(std::llround(te / 0.01));
     if (k >= d.sim.truth.size()) continue;

@@ -37,7 +37,7 @@ Metrics compare(const Drive& d, const std::vector<bbx::nav::NavSample>& est, dou
 /// Madgwick MARG (libs/fusion, seed alignment) roll/pitch errors of the vehicle on the same data.
 Metrics madgwick_tilt(const Drive& d, double t_from_s = 10.0);
 /// RMS horizontal error of the GPS fixes themselves against truth at their epochs (t >= t_from_s).
-double gps_position_rms_m(const Drive& d, double latency_s, double t_from_s = 10.0);
+double gps_position_rms_m(const Drive& d, double t_from_s = 10.0);
 std::string describe(const std::string& name, const Metrics& m);
 
 }  // namespace navtest

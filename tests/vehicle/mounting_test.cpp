@@ -70,6 +70,8 @@ Data dump_like(const bbx::sim::Scenario& s, double stamp_delay_s = 0.12) {
     g.valid_fix = true;
     g.speed_knots = std::max(0.0, r.truth[i].speed_mps + noise(rng)) * 3600.0 / 1852.0;
     g.t_s = r.truth[i].t_s + stamp_delay_s;
+    g.fix_t_s = *g.t_s - bbx::parse::format1_record_fix_delay_s;  // the parser's format-1 rule
+    g.fix_time_source = bbx::parse::FixTimeSource::record_stamp;
     d.gps.push_back(g);
   }
   return d;

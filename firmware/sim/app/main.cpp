@@ -90,11 +90,11 @@ int main(int argc, char** argv) {
     fmt::print(stderr,
                "bbx-rig: stop={} simulated={:.3f} s wall={:.2f} s cpu={:.2f} s; duty window "
                "{:.3f} s simulated in {:.2f} s wall / {:.2f} s cpu, core awake {:.1f} % "
-               "(per sample mean {:.1f} %, p99 {:.1f} %, max {:.1f} %)\n",
+               "(per sample mean {:.1f} %, p99 {:.1f} %, max {:.1f} % in period {})\n",
                bbx::rig::to_string(r.run.reason), r.run.simulated_s, r.run.wall_s, r.run.cpu_s,
                d.window_s, d.window_wall_s, d.window_cpu_s,
                d.window_s > 0 ? 100.0 * d.awake_s / d.window_s : 0.0, 100.0 * d.mean_awake,
-               100.0 * d.p99_awake, 100.0 * d.max_awake);
+               100.0 * d.p99_awake, 100.0 * d.max_awake, d.max_awake_window);
     switch (r.run.reason) {
       case bbx::rig::StopReason::marker: return 0;
       case bbx::rig::StopReason::time_limit: return 2;

@@ -512,7 +512,9 @@ RunResult Board::run(const StopCondition& stop) {
     double sum = 0.0;
     for (double w : s.window_awake) sum += w;
     d.mean_awake = sum / static_cast<double>(d.windows);
-    d.max_awake = *std::max_element(s.window_awake.begin(), s.window_awake.end());
+    const auto worst = std::max_element(s.window_awake.begin(), s.window_awake.end());
+    d.max_awake = *worst;
+    d.max_awake_window = static_cast<std::uint64_t>(worst - s.window_awake.begin());
     d.p99_awake = percentile(s.window_awake, 0.99);
   }
   d.services = s.service_us.size();

@@ -147,6 +147,7 @@ std::string rig_report_json(const RigParams& p, const RigRun& r) {
                {"mean_awake_fraction", d.mean_awake},
                {"p99_awake_fraction", d.p99_awake},
                {"max_awake_fraction", d.max_awake},
+               {"max_awake_window", d.max_awake_window},
                {"services", d.services},
                {"mean_int_to_first_sleep_us", d.mean_service_us},
                {"max_int_to_first_sleep_us", d.max_service_us},

@@ -38,8 +38,11 @@ std::vector<std::string> limitations(const CaptureInfo& info, const detail::Body
   double rate = 0.0;
   if (gps.fixes().size() > 1)
     rate = static_cast<double>(gps.fixes().size() - 1) / (gps.fixes().back().t_s - gps.fixes().front().t_s);
-  l.push_back(fmt::format("GPS {:.1f} Hz, {} valid fixes; speed source: {}; GPS record stamps lag the fix "
-                          "by 0.11-0.14 s (format 1)", rate, gps.fixes().size(), speed_source));
+  double t_sigma_max = 0.0;
+  for (const auto& f : gps.fixes()) t_sigma_max = std::max(t_sigma_max, f.t_sigma_s);
+  l.push_back(fmt::format("GPS {:.1f} Hz, {} valid fixes; speed source: {}; fix times on the sample clock "
+                          "within {:.1f} ms (1-sigma, worst fix; docs/dump-format.md \"GPS fix time\")", rate,
+                          gps.fixes().size(), speed_source, t_sigma_max * 1000.0));
   l.push_back(fmt::format("mounting: {} (1-sigma {:.2f} deg)", vehicle::to_string(m.method), m.uncertainty_deg));
   l.push_back("heading: GPS course over ground (true north; no magnetic declination applied or needed), "
               "undefined below 5 km/h; roll/pitch before the event are quasi-static (accelerometer minus "
@@ -62,10 +65,9 @@ std::vector<std::string> EventParams::validate() const {
     e.emplace_back("gravity window must satisfy start < end < 0");
   if (!(gravity_carry_s >= 0.0)) e.emplace_back("gravity_carry_s must be >= 0");
   if (!(pulse_model_margin >= 0.0)) e.emplace_back("pulse_model_margin must be >= 0");
-  if (!(gps_stamp_delay_s >= 0.0 && gps_stamp_delay_s <= 1.0)) e.emplace_back("gps_stamp_delay_s must be in [0, 1]");
-  if (!(gps_stamp_delay_sigma_s >= 0.0)) e.emplace_back("gps_stamp_delay_sigma_s must be >= 0");
   if (!(gps_speed_sigma_kmh >= 0.0)) e.emplace_back("gps_speed_sigma_kmh must be >= 0");
   if (!(accel_offset_sigma_mps2 >= 0.0)) e.emplace_back("accel_offset_sigma_mps2 must be >= 0");
+  if (!(accel_scale_sigma >= 0.0 && accel_scale_sigma <= 0.1)) e.emplace_back("accel_scale_sigma must be in [0, 0.1]");
   if (!(heading_min_speed_kmh >= 0.0)) e.emplace_back("heading_min_speed_kmh must be >= 0");
   return e;
 }
@@ -83,8 +85,8 @@ Analysis analyze(std::span<const imu::ImuSample> samples, std::span<const parse:
   a.sample_period_s = info.sample_period_s;
   a.speed_source = speed.t_s.empty() ? "GPS (1 Hz RMC speed, linear interpolation)" : speed.source;
   const detail::BodySeries s = detail::make_series(samples, info, mounting.body_from_mpu, p.clip_fraction);
-  const detail::GpsTrack gps(gps_records, p.gps_stamp_delay_s);
-  const detail::UtcMap utc = detail::map_utc(gps_records, p, info.sample_period_s);
+  const detail::GpsTrack gps(gps_records);
+  const detail::UtcMap utc = detail::map_utc(gps_records);
   // Pass 1: gravity along body z only (level road); enough to find the events.
   std::vector<double> al(s.size()), at(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) {
@@ -126,8 +128,9 @@ Analysis analyze(std::span<const imu::ImuSample> samples, std::span<const parse:
   }
   a.limitations = limitations(info, s, gps, mounting, a.speed_source, a.events);
   if (utc.available) {
-    a.limitations.push_back(fmt::format("UTC of time zero: sample clock mapped through {} GPS records, "
-                                        "1-sigma {:.0f} ms", utc.records, utc.error_s * 1000.0));
+    a.limitations.push_back(fmt::format("UTC of time zero: sample clock mapped through {} GPS records "
+                                        "({}), 1-sigma {:.1f} ms", utc.records, parse::to_string(utc.source),
+                                        utc.error_s * 1000.0));
   } else {
     a.limitations.emplace_back("UTC not available: no valid GPS record with time and date");
   }

@@ -53,7 +53,7 @@ void gps_check(const BodySeries& s, const GpsTrack& gps, const std::vector<Eigen
   const double before = fa->speed_mps + bridge_before;
   const double after = fb->speed_mps + 0.5 * bridge_after;
   const double var_b = sv * sv + std::pow(p.accel_offset_sigma_mps2 * dta, 2) +
-                       std::pow(a_at(s.index(fa->t_s)).x() * p.gps_stamp_delay_sigma_s, 2);
+                       std::pow(a_at(s.index(fa->t_s)).x() * fa->t_sigma_s, 2);
   const double var_a = sv * sv + std::pow(0.5 * bridge_after, 2) + std::pow(p.accel_offset_sigma_mps2 * dtb, 2);
   e.gps.available = true;
   e.gps.speed_before_kmh = before * kKmh;
@@ -175,11 +175,16 @@ GravityRef event_facts(const BodySeries& s, const GpsTrack& gps, const Part563Ev
   }
   e.dv_resultant_max_kmh = best.dv_resultant_kmh;
   e.time_of_max_ms = best.t_ms;
-  // Bounds (magnitudes): recorded and model, widened by 2 sigma of the gravity/offset residual.
-  const double sig = 2.0 * p.accel_offset_sigma_mps2 * std::max(max_end, 0.01) * kKmh;
-  e.dv_resultant_bounds_kmh = {std::max(0.0, lo.dv_resultant_lower_kmh - sig), hi.dv_resultant_upper_kmh + sig};
-  e.dv_long_bounds_kmh = {std::max(0.0, lo.dv_long_lower_kmh - sig), hi.dv_long_upper_kmh + sig};
-  e.dv_lat_bounds_kmh = {std::max(0.0, lo.dv_lat_lower_kmh - sig), hi.dv_lat_upper_kmh + sig};
+  // Bounds (magnitudes): recorded and model, widened by 2 sigma of the gravity/offset residual
+  // (grows with the duration) and of the accelerometer scale error (grows with the value).
+  const double off_kmh = p.accel_offset_sigma_mps2 * std::max(max_end, 0.01) * kKmh;
+  const auto widened = [&](double lo_kmh, double hi_kmh) {
+    return Interval{std::max(0.0, lo_kmh - 2.0 * std::hypot(off_kmh, p.accel_scale_sigma * lo_kmh)),
+                    hi_kmh + 2.0 * std::hypot(off_kmh, p.accel_scale_sigma * hi_kmh)};
+  };
+  e.dv_resultant_bounds_kmh = widened(lo.dv_resultant_lower_kmh, hi.dv_resultant_upper_kmh);
+  e.dv_long_bounds_kmh = widened(lo.dv_long_lower_kmh, hi.dv_long_upper_kmh);
+  e.dv_lat_bounds_kmh = widened(lo.dv_lat_lower_kmh, hi.dv_lat_upper_kmh);
   // PDOF: the force on the car is along its acceleration, so it comes from -dv.
   e.pdof_deg = std::atan2(-best.dv_lat_kmh, -best.dv_long_kmh) / kDeg;
   const std::size_t kz = s.index(tz), ke = s.index(ev.end_s);

@@ -61,12 +61,12 @@ BodySeries make_series(std::span<const imu::ImuSample> s, const CaptureInfo& inf
   return out;
 }
 
-GpsTrack::GpsTrack(std::span<const parse::GpsRecord> gps, double stamp_delay_s) {
+GpsTrack::GpsTrack(std::span<const parse::GpsRecord> gps) {
   for (const auto& r : gps) {
-    if (!r.valid_fix || !r.speed_knots || !r.t_s || !std::isfinite(*r.t_s)) continue;
-    const double t = *r.t_s - stamp_delay_s;
+    if (!r.valid_fix || !r.speed_knots || !r.fix_t_s || !std::isfinite(*r.fix_t_s)) continue;
+    const double t = *r.fix_t_s;
     if (!fixes_.empty() && t <= fixes_.back().t_s) continue;
-    fixes_.push_back({t, *r.speed_knots * 1852.0 / 3600.0, r.course_deg});
+    fixes_.push_back({t, r.fix_t_sigma_s, *r.speed_knots * 1852.0 / 3600.0, r.course_deg});
   }
 }
 

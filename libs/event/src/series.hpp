@@ -35,9 +35,11 @@ struct BodySeries {
 /// GPS speed (m/s) and course at the fix time, stamp delay removed; linear interpolation.
 class GpsTrack {
  public:
-  GpsTrack(std::span<const parse::GpsRecord> gps, double stamp_delay_s);
+  /// Valid fixes with speed, at their fix times (parse: fix_t_s).
+  explicit GpsTrack(std::span<const parse::GpsRecord> gps);
   struct Fix {
     double t_s;
+    double t_sigma_s;  ///< 1-sigma error of t_s
     double speed_mps;
     std::optional<double> course_deg;
   };

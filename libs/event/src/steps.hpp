@@ -10,12 +10,14 @@ namespace bbx::event::detail {
 /// Sample clock -> UTC through the GPS records (RMC time and date against the record's stamp).
 struct UtcMap {
   bool available = false;
-  double offset_s = 0.0;  ///< utc_epoch_s = t_s + offset_s
+  double offset_s = 0.0;  ///< utc_epoch_s = offset_s + rate * t_s
+  double rate = 1.0;      ///< UTC seconds per IMU-time-base second (MPU clock error)
   double error_s = 0.0;   ///< 1-sigma
   std::size_t records = 0;
+  parse::FixTimeSource source = parse::FixTimeSource::none;  ///< fix times used
   [[nodiscard]] std::optional<std::string> format(double t_s) const;
 };
-[[nodiscard]] UtcMap map_utc(std::span<const parse::GpsRecord> gps, const EventParams& p, double dt_s);
+[[nodiscard]] UtcMap map_utc(std::span<const parse::GpsRecord> gps);
 
 /// Pre-crash tables (both rates) and the rollover table of one event.
 void precrash_tables(const BodySeries& s, const GpsTrack& gps, const SpeedSeries& speed,

@@ -1,5 +1,6 @@
-// UTC of the sample clock: every valid GPS record gives utc(fix) - (t_s(stamp) - stamp delay);
-// the median is the offset, the spread and the stamp-delay spread its error.
+// UTC of the sample clock: every valid GPS record pairs its fix time on the IMU time base
+// (parse: fix_t_s) with its RMC date and time; a line through them maps t_s to UTC, its residual
+// and the fix-time error are the mapping's error.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -45,33 +46,62 @@ std::optional<double> epoch_s(std::string_view time, std::string_view date) {
 
 }  // namespace
 
-UtcMap map_utc(std::span<const parse::GpsRecord> gps, const EventParams& p, double dt_s) {
-  UtcMap m;
-  std::vector<double> off;
+UtcMap map_utc(std::span<const parse::GpsRecord> gps) {
+  // Only the best fix-time source present is used (PPS over sentence stamps over record stamps).
+  struct Point {
+    double t_s, utc_s, sigma_s;
+  };
+  std::vector<Point> pts;
+  auto best = parse::FixTimeSource::none;
   for (const auto& r : gps) {
-    if (!r.valid_fix || !r.t_s || !std::isfinite(*r.t_s)) continue;
+    if (!r.valid_fix || !r.fix_t_s || !std::isfinite(*r.fix_t_s)) continue;
     const auto e = epoch_s(r.raw("utc_time"), r.raw("date"));
-    if (e) off.push_back(*e - (*r.t_s - p.gps_stamp_delay_s));
+    if (!e) continue;
+    if (best == parse::FixTimeSource::none || r.fix_time_source < best) {
+      best = r.fix_time_source;
+      pts.clear();
+    }
+    if (r.fix_time_source == best) pts.push_back({*r.fix_t_s, *e, r.fix_t_sigma_s});
   }
-  if (off.empty()) return m;
-  std::sort(off.begin(), off.end());
-  const double med = off[off.size() / 2];
-  std::vector<double> dev;
-  for (double o : off) dev.push_back(std::abs(o - med));
-  std::sort(dev.begin(), dev.end());
-  const double spread = 1.4826 * dev[dev.size() / 2];
+  UtcMap m;
+  if (pts.empty()) return m;
+  // utc = offset + rate * t: the rate takes out the MPU clock's own error (datasheet +-1 %) when
+  // the records span more than a few seconds; one outlier pass (a fix with a wrong time).
+  const auto fit = [](const std::vector<Point>& v, double& offset, double& rate) {
+    double tm = 0.0, um = 0.0;
+    for (const Point& q : v) tm += q.t_s, um += q.utc_s - q.t_s;
+    tm /= static_cast<double>(v.size());
+    um /= static_cast<double>(v.size());
+    double stt = 0.0, stu = 0.0;
+    for (const Point& q : v) stt += (q.t_s - tm) * (q.t_s - tm), stu += (q.t_s - tm) * (q.utc_s - q.t_s - um);
+    const double slope = stt > 25.0 ? stu / stt : 0.0;  // span of at least ~10 s
+    rate = std::abs(slope) < 0.05 ? 1.0 + slope : 1.0;
+    offset = um + tm - rate * tm;
+  };
+  const auto rms = [](const std::vector<Point>& v, double offset, double rate) {
+    double r2 = 0.0;
+    for (const Point& q : v) r2 += std::pow(q.utc_s - (offset + rate * q.t_s), 2);
+    return std::sqrt(r2 / static_cast<double>(v.size()));
+  };
+  fit(pts, m.offset_s, m.rate);
+  const double cut = std::max(0.05, 3.0 * rms(pts, m.offset_s, m.rate));
+  std::erase_if(pts, [&](const Point& q) { return std::abs(q.utc_s - (m.offset_s + m.rate * q.t_s)) > cut; });
+  if (pts.empty()) return m;
+  fit(pts, m.offset_s, m.rate);
+  std::vector<double> sig;
+  for (const Point& q : pts) sig.push_back(q.sigma_s);
+  std::sort(sig.begin(), sig.end());
+  const double spread = rms(pts, m.offset_s, m.rate);
   m.available = true;
-  m.offset_s = med;
-  m.records = off.size();
-  // Stamp-delay spread, record-to-record spread, and the sample quantisation (uniform).
-  m.error_s = std::sqrt(p.gps_stamp_delay_sigma_s * p.gps_stamp_delay_sigma_s + spread * spread +
-                        dt_s * dt_s / 12.0);
+  m.records = pts.size();
+  m.source = best;
+  m.error_s = std::sqrt(sig[sig.size() / 2] * sig[sig.size() / 2] + spread * spread);
   return m;
 }
 
 std::optional<std::string> UtcMap::format(double t_s) const {
   if (!available) return std::nullopt;
-  const double e = t_s + offset_s;
+  const double e = offset_s + rate * t_s;
   const double day = std::floor(e / 86400.0);
   double sod = e - day * 86400.0;
   const long long ms_total = std::llround(sod * 1000.0);

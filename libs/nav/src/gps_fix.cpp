@@ -34,12 +34,14 @@ std::optional<double> record_year(const parse::GpsRecord& r) {
 GpsFixes gps_fixes(std::span<const parse::GpsRecord> records) {
   GpsFixes out;
   for (const auto& r : records) {
-    if (!r.t_s) {
+    if (!r.t_s || !r.fix_t_s) {
       ++out.untimed;
       continue;
     }
     GpsFix f;
     f.t_record_s = *r.t_s;
+    f.t_fix_s = *r.fix_t_s;
+    f.epoch_coherent = r.fix_time_source != parse::FixTimeSource::record_stamp;
     f.valid = r.valid_fix;
     f.lat_deg = r.lat_deg;
     f.lon_deg = r.lon_deg;

@@ -43,7 +43,7 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
       count<2>(c, m_gps_position, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sh * sh, prm.gps_gate_chi2));
     }
     {  // altitude (stored from an earlier epoch by firmware 1: gps_altitude_lag_s)
-      const double dta = dt + prm.gps_altitude_lag_s;
+      const double dta = dt + (f.epoch_coherent ? 0.0 : prm.gps_altitude_lag_s);
       const double sv = std::max(prm.gps_min_position_sigma_m,
                                  f.vdop.value_or(2.0 * f.hdop.value_or(3.0)) * prm.gps_uere_m);
       Eigen::Matrix<double, 1, 15> H = Eigen::Matrix<double, 1, 15>::Zero();

@@ -74,7 +74,7 @@ nlohmann::json params_json(const NavParams& p) {
   BBX_NAV_P(gyro_bias_walk_rads_rts); BBX_NAV_P(accel_bias_walk_mps2_rts); BBX_NAV_P(gyro_scale_uncertainty);
   BBX_NAV_P(earth_rotation); BBX_NAV_P(initial_tilt_sigma_deg); BBX_NAV_P(initial_heading_sigma_deg);
   BBX_NAV_P(initial_velocity_sigma_mps); BBX_NAV_P(initial_gyro_bias_sigma_rads); BBX_NAV_P(initial_accel_bias_sigma_mps2);
-  BBX_NAV_P(init_window_s); BBX_NAV_P(gps_latency_s); BBX_NAV_P(gps_uere_m); BBX_NAV_P(gps_min_position_sigma_m);
+  BBX_NAV_P(init_window_s); BBX_NAV_P(gps_uere_m); BBX_NAV_P(gps_min_position_sigma_m);
   BBX_NAV_P(gps_velocity_sigma_mps); BBX_NAV_P(gps_min_satellites); BBX_NAV_P(gps_max_hdop); BBX_NAV_P(gps_gate_chi2);
   BBX_NAV_P(gps_altitude_lag_s); BBX_NAV_P(use_magnetometer); BBX_NAV_P(mag_heading_sigma_deg);
   BBX_NAV_P(mag_field_tolerance); BBX_NAV_P(mag_dip_tolerance_deg); BBX_NAV_P(rest_gyro_rads);
@@ -83,6 +83,7 @@ nlohmann::json params_json(const NavParams& p) {
   BBX_NAV_P(clip_fraction); BBX_NAV_P(pulse_accel_mps2); BBX_NAV_P(pulse_hold_s); BBX_NAV_P(clipped_velocity_sigma_mps);
 #undef BBX_NAV_P
   j["declination_deg"] = p.declination_deg ? nlohmann::json(*p.declination_deg) : nlohmann::json(nullptr);
+  j["gps_latency_s"] = p.gps_latency_s ? nlohmann::json(*p.gps_latency_s) : nlohmann::json(nullptr);
   j["gravity_mps2"] = p.gravity_mps2 ? nlohmann::json(*p.gravity_mps2) : nlohmann::json(nullptr);
   return j;
 }

@@ -26,7 +26,7 @@ std::vector<std::string> NavParams::validate() const {
   check(e, "initial_gyro_bias_sigma_rads", initial_gyro_bias_sigma_rads, 1e-6, 1.0);
   check(e, "initial_accel_bias_sigma_mps2", initial_accel_bias_sigma_mps2, 1e-5, 5.0);
   check(e, "init_window_s", init_window_s, 0.01, 10.0);
-  check(e, "gps_latency_s", gps_latency_s, 0.0, 1.0);
+  if (gps_latency_s) check(e, "gps_latency_s", *gps_latency_s, 0.0, 1.0);
   check(e, "gps_uere_m", gps_uere_m, 0.01, 100.0);
   check(e, "gps_min_position_sigma_m", gps_min_position_sigma_m, 0.0, 100.0);
   check(e, "gps_velocity_sigma_mps", gps_velocity_sigma_mps, 1e-3, 10.0);

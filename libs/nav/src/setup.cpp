@@ -110,7 +110,7 @@ Setup prepare(const NavInput& input, const NavParams& prm) {
   // GPS epochs.
   for (const auto& f : input.gps) {
     GpsEpoch e;
-    e.t_epoch_s = f.t_record_s - prm.gps_latency_s;
+    e.t_epoch_s = prm.gps_latency_s ? f.t_record_s - *prm.gps_latency_s : f.t_fix_s;
     e.fix = f;
     if (s.frame && f.valid && f.lat_deg && f.lon_deg && f.alt_m) e.ned_m = s.frame->ned_m(*f.lat_deg, *f.lon_deg, *f.alt_m);
     p.gps.push_back(e);

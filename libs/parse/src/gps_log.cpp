@@ -74,6 +74,8 @@ void finish_gps(ParseResult& r, std::vector<GpsRecord> gps, std::size_t end_line
       }
     }
   }
+  assign_fix_times(gps, r.format_version, imu.header.integer("first_sample_number"),
+                   imu_trigger_position, period_us);
   L.records = std::move(gps);
 }
 

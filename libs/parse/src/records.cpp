@@ -37,6 +37,16 @@ std::optional<bool> NamedRecord::yes_no(std::string_view name) const {
   return std::nullopt;
 }
 
+std::string_view to_string(FixTimeSource s) {
+  switch (s) {
+    case FixTimeSource::pps: return "PPS";
+    case FixTimeSource::sentence_stamp: return "sentence stamps";
+    case FixTimeSource::record_stamp: return "record stamps";
+    case FixTimeSource::none: break;
+  }
+  return "none";
+}
+
 std::string_view GpsRecord::raw(std::string_view name) const {
   const auto idx = field_index(gps_record_fields, name);
   if (!idx || *idx < gps_first_text_field) return {};

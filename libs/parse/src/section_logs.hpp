@@ -36,6 +36,11 @@ std::optional<std::int64_t> finish_imu(ParseResult& r, std::vector<imu::ImuSampl
 void finish_gps(ParseResult& r, std::vector<GpsRecord> records, std::size_t end_line,
                 std::optional<std::int64_t> imu_trigger_position, Diags& diags);
 
+/// Fills fix_t_s / fix_t_sigma_s / fix_time_source of every record (gps_fix_time.cpp).
+void assign_fix_times(std::vector<GpsRecord>& gps, int format_version,
+                      std::optional<std::int64_t> first_sample_number,
+                      std::optional<std::int64_t> trigger_position, std::optional<std::int64_t> period_us);
+
 /// Orders the e records by slot and rejects a slot given twice (duplicate_sample).
 void finish_events(ParseResult& r, std::vector<EventRecord> records, Diags& diags);
 

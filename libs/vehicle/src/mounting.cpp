@@ -32,7 +32,6 @@ std::vector<std::string> MountingParams::validate() const {
   check(e, rest_speed_max_mps >= 0.0, "rest_speed_max_mps", ">= 0");
   check(e, rest_cluster_deg > 0.0 && rest_cluster_deg <= 90.0, "rest_cluster_deg", "in (0, 90]");
   check(e, gravity_mps2 > 9.7 && gravity_mps2 < 9.9, "gravity_mps2", "in (9.7, 9.9)");
-  check(e, gps_stamp_delay_s >= 0.0 && gps_stamp_delay_s <= 1.0, "gps_stamp_delay_s", "in [0, 1]");
   check(e, gps_max_gap_s > 0.0, "gps_max_gap_s", "> 0");
   check(e, exclude_accel_g > 1.0, "exclude_accel_g", "> 1");
   check(e, post_crash_skip_s >= 0.0, "post_crash_skip_s", ">= 0");

@@ -25,8 +25,8 @@ bool usable(const imu::ImuSample& s) {
 GpsSpeed::GpsSpeed(std::span<const parse::GpsRecord> gps, const MountingParams& p)
     : max_gap_s_(p.gps_max_gap_s) {
   for (const parse::GpsRecord& r : gps) {
-    if (!r.valid_fix || !r.speed_knots || !r.t_s || !std::isfinite(*r.t_s)) continue;
-    const double t = *r.t_s - p.gps_stamp_delay_s;
+    if (!r.valid_fix || !r.speed_knots || !r.fix_t_s || !std::isfinite(*r.fix_t_s)) continue;
+    const double t = *r.fix_t_s;
     if (!fixes_.empty() && t <= fixes_.back().t_s) continue;  // out of order: not used
     fixes_.push_back({t, *r.speed_knots * 1852.0 / 3600.0});
   }

@@ -42,6 +42,7 @@ struct DutyStats {
   std::uint64_t windows = 0;        ///< sample periods measured (INT rise to next INT rise)
   double mean_awake = 0.0;          ///< fraction of each period the core was not sleeping
   double max_awake = 0.0;
+  std::uint64_t max_awake_window = 0;  ///< index of that period (0 = first after the window opened)
   double p99_awake = 0.0;
   std::uint64_t services = 0;       ///< INT rises followed by a sleep before the next rise
   double mean_service_us = 0.0;     ///< INT rise -> first sleep (firmware may sleep mid-sample)

@@ -53,14 +53,18 @@ struct EventParams {
   double gravity_carry_s = 5.0;
   /// Upper bound of a clipped delta-V: the largest pulse-model fit times (1 + this) (>= 0).
   double pulse_model_margin = 0.10;
-  double gps_stamp_delay_s = 0.125;      ///< GPS record stamp after its fix (s, 0..1)
-  double gps_stamp_delay_sigma_s = 0.015;///< its spread (s; format 1: 0.11-0.14 s)
   double gps_speed_sigma_kmh = 0.36;     ///< 1-sigma GPS speed noise (km/h)
   /// 1-sigma residual accel offset after calibration (m/s^2): delta-V uncertainty per second.
   double accel_offset_sigma_mps2 = 0.05;
+  /// 1-sigma relative accelerometer scale error (0..0.1): delta-V bounds widen by 2 sigma of it.
+  /// About 0.5 % after a six-point calibration (default); uncalibrated the MPU-9250's sensitivity
+  /// tolerance is +-3 % (datasheet 3.1: uncalibrated_accel_scale_sigma).
+  double accel_scale_sigma = 0.005;
   double heading_min_speed_kmh = 5.0;    ///< below this the GPS course is not a heading
   [[nodiscard]] std::vector<std::string> validate() const;
 };
+
+inline constexpr double uncalibrated_accel_scale_sigma = 0.015;
 
 struct Interval {
   double lo = 0.0;

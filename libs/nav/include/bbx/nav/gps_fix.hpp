@@ -11,6 +11,9 @@ namespace bbx::nav {
 
 struct GpsFix {
   double t_record_s = 0.0;  ///< IMU time base of the sample the record was stored with
+  double t_fix_s = 0.0;     ///< the fix instant on the IMU time base (parse: fix_t_s)
+  /// All fields from one epoch (format 2); false: firmware 1's GGA/GSA fields are one epoch old.
+  bool epoch_coherent = false;
   bool valid = false;       ///< RMC status A
   std::optional<double> lat_deg, lon_deg, alt_m;
   std::optional<double> speed_mps;   ///< RMC speed over ground

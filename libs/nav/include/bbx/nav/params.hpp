@@ -31,7 +31,9 @@ struct NavParams {
   double init_window_s = 0.5;                  ///< accel/mag averaging for the initial attitude
 
   // GPS (NMEA as the firmware stores it: RMC position/speed/course of the epoch).
-  double gps_latency_s = 0.12;          ///< epoch to stored-record delay (docs/nav.md); 0..1
+  /// Override of the parser's fix time: fix = record stamp - this (s, 0..1; docs/nav.md). Unset:
+  /// the parser's fix_t_s (PPS, sentence stamps or the format-1 rule).
+  std::optional<double> gps_latency_s;
   double gps_uere_m = 1.7;              ///< horizontal sigma = HDOP x this; vertical = VDOP x this
   double gps_min_position_sigma_m = 1.0;
   double gps_velocity_sigma_mps = 0.15; ///< per horizontal axis

@@ -75,6 +75,23 @@ struct GpsStamps {
   std::optional<std::int64_t> pps_offset_us;   ///< that edge to the PPS edge
 };
 
+/// Where a GPS record's fix time on the IMU time base comes from (docs/dump-format.md
+/// "GPS fix time"), best first.
+enum class FixTimeSource {
+  none,            ///< no time: the record has no usable stamp
+  pps,             ///< format 2: the receiver's PPS edge (start of the fix's second)
+  sentence_stamp,  ///< format 2 without PPS: first sentence's arrival less the dump's latency
+  record_stamp,    ///< format 1: the record's stamp (RMC's end) less 0.125 s
+};
+
+/// Format 1: a record's stamp (the sample at which its RMC ended) lags its fix by this, 1-sigma
+/// format1_record_fix_delay_sigma_s (measured on the rig: 0.11-0.14 s).
+inline constexpr double format1_record_fix_delay_s = 0.125;
+inline constexpr double format1_record_fix_delay_sigma_s = 0.015;
+
+/// "PPS", "sentence stamps", "record stamps" or "none".
+[[nodiscard]] std::string_view to_string(FixTimeSource s);
+
 /// One GPS message (gps_dados, B.1 lines 321-340) with its decoded values.
 struct GpsRecord {
   std::uint32_t index = 0;
@@ -94,6 +111,11 @@ struct GpsRecord {
   std::optional<double> vdop;
   std::optional<int> satellites;
   std::optional<double> t_s;                   ///< time of mpu_address on the IMU time base
+  /// Time of the fix (the instant its position and speed hold) on the IMU time base, its 1-sigma
+  /// error and where it comes from (docs/dump-format.md "GPS fix time"); nullopt if untimed.
+  std::optional<double> fix_t_s;
+  double fix_t_sigma_s = 0.0;
+  FixTimeSource fix_time_source = FixTimeSource::none;
   std::uint32_t flags = 0;                     ///< SampleFlag bits (gap, duplicate, no checksum)
   std::size_t line = 0;
   std::optional<GpsStamps> stamps;             ///< format 2 only

@@ -7,8 +7,8 @@
 //   if (m.valid) v_body = m.body_from_mpu * v_mpu;
 //
 // Inputs are on the dump's t_s axis: IMU samples calibrated (bbx::calib::apply_calibration), MPU
-// frame, chronological; GPS records as parsed (only RMC speed_knots, valid_fix and t_s are used:
-// the format-1 VTG km/h speed belongs to the previous epoch).
+// frame, chronological; GPS records as parsed (only RMC speed_knots, valid_fix and the fix time fix_t_s are
+// used: the format-1 VTG km/h speed belongs to the previous epoch).
 #include <span>
 #include <string>
 #include <string_view>
@@ -38,8 +38,6 @@ struct MountingParams {
   double rest_cluster_deg = 5.0;
   /// Local gravity magnitude used by the rest test (m/s^2).
   double gravity_mps2 = 9.7808439;
-  /// GPS records are stamped this long after their fix (s, 0..1; firmware format 1: 0.11-0.14 s).
-  double gps_stamp_delay_s = 0.125;
   /// Consecutive fixes further apart than this are not paired (s, > 0).
   double gps_max_gap_s = 1.5;
   /// GPS intervals holding a sample with |accel| above this are skipped (g, > 1; crash pulses).
