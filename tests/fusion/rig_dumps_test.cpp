@@ -87,7 +87,9 @@ INSTANTIATE_TEST_SUITE_P(Issue13, RigDumps,
                          ::testing::Values("simulation_1", "simulation_2", "city_drive_frontal_crash",
                                            "side_impact", "rollover", "oblique_impact",
                                            "rear_impact_stopped", "bump_below_threshold",
-                                           "two_events", "unusual_mounting"),
+                                           "two_events", "unusual_mounting", "nav_roundabout",
+                                           "nav_hill_climb", "nav_launch_0_100", "nav_hard_braking",
+                                           "nav_gps_outage_turn"),
                          [](const auto& param_info) { return std::string(param_info.param); });
 
 }  // namespace
