@@ -1,3 +1,5 @@
+# tests/support: helpers shared by the test suites (header-only, test code only).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(imu)

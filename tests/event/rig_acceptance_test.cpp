@@ -18,6 +18,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "rig_clock.hpp"
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -62,30 +64,6 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-/// Scenario time minus dump t_s: the latched tick whose raw accel/gyro match the first records.
-std::optional<double> clock_offset(const std::string& mpu_log, const bbx::parse::ParseResult& d) {
-  std::ifstream in(mpu_log);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::pair<double, std::array<int, 6>>> log;
-  while (std::getline(in, line)) {
-    double t = 0.0;
-    std::array<int, 9> v{};
-    if (std::sscanf(line.c_str(), "%lf,%d,%d,%d,%d,%d,%d,%d", &t, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6]) != 8)
-      continue;
-    log.push_back({t, {v[0], v[1], v[2], v[4], v[5], v[6]}});
-  }
-  const auto& s = d.imu.samples;
-  auto same = [&](std::size_t j, std::size_t i) {
-    for (std::size_t a = 0; a < 3; ++a)
-      if (log[j].second[a] != s[i].accel_raw.xyz[a] || log[j].second[3 + a] != s[i].gyro_raw.xyz[a]) return false;
-    return true;
-  };
-  for (std::size_t j = 0; j + 5 < log.size() && s.size() > 5; ++j)
-    if (same(j, 0) && same(j + 1, 1) && same(j + 2, 2) && same(j + 3, 3)) return log[j].first - s[0].t_s;
-  return std::nullopt;
-}
-
 class RigAcceptance : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RigAcceptance, AgainstScenarioTruth) {
@@ -104,7 +82,7 @@ TEST_P(RigAcceptance, AgainstScenarioTruth) {
                      c["shape"].get<std::string>(), c["duration_s"].get<double>(), 0.0});
     truth.back().tz_s = reference_time_zero(truth.back());
   }
-  const auto offset = clock_offset(dir + "/mpu_log.csv", dump);
+  const auto offset = bbx_test::rig_clock_offset(dir + "/mpu_log.csv", dump.imu.samples);
   ASSERT_TRUE(offset.has_value()) << "dump not found in mpu_log.csv";
 
   const auto m = bbx::vehicle::estimate_mounting(samples, dump.gps.records);

@@ -36,11 +36,12 @@ TEST_P(RigDumps, HeadingAndTiltAtLeastAsGoodAsMadgwickMarg) {
   const auto samples = bbx::calib::apply_calibration(true_calibration(scenario.errors), dump.imu.samples);
 
   // Dump time -> scenario time, checked at both ends (a gap in the dump would show here).
-  const auto t_first = scenario_time_of(dir + "/mpu_log.csv", dump.imu.samples.front());
-  const auto t_last = scenario_time_of(dir + "/mpu_log.csv", dump.imu.samples.back());
-  ASSERT_TRUE(t_first && t_last);
-  const double offset_s = *t_first - samples.front().t_s;
-  ASSERT_NEAR(*t_last - samples.back().t_s, offset_s, 0.011) << "dump and scenario time disagree";
+  const auto offset_first = bbx_test::rig_clock_offset(dir + "/mpu_log.csv", dump.imu.samples);
+  const auto offset_last =
+      bbx_test::rig_clock_offset(dir + "/mpu_log.csv", dump.imu.samples, dump.imu.samples.size() - 4);
+  ASSERT_TRUE(offset_first && offset_last);
+  const double offset_s = *offset_first;
+  ASSERT_NEAR(*offset_last, offset_s, 0.011) << "dump and scenario time disagree";
   const bbx::sim::Trajectory traj(scenario);
   std::vector<Eigen::Quaterniond> truth;
   std::vector<double> t_s;

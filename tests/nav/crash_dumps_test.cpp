@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "rig_clock.hpp"
+
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/nav/navigate.hpp>
 #include <bbx/nav/query.hpp>
@@ -18,24 +20,6 @@
 #include <bbx/sim/trajectory.hpp>
 
 namespace {
-
-// Scenario time of the first mpu_log latch whose accel+gyro raw values equal the sample's.
-std::optional<double> scenario_time_of(const std::string& log_path, const bbx::imu::ImuSample& s) {
-  std::ifstream in(log_path);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string f;
-    std::vector<double> v;
-    while (std::getline(ss, f, ',')) v.push_back(std::stod(f));
-    if (v.size() < 8) continue;
-    if (v[1] == s.accel_raw.xyz[0] && v[2] == s.accel_raw.xyz[1] && v[3] == s.accel_raw.xyz[2] &&
-        v[5] == s.gyro_raw.xyz[0] && v[6] == s.gyro_raw.xyz[1] && v[7] == s.gyro_raw.xyz[2])
-      return v[0];
-  }
-  return std::nullopt;
-}
 
 class CrashDumps : public ::testing::TestWithParam<const char*> {};
 
@@ -59,12 +43,13 @@ TEST_P(CrashDumps, SpeedAtTimeZero) {
   const auto r = bbx::nav::navigate({samples, gps.fixes, scenario.body_from_mpu, std::nullopt}, params);
 
   const auto& trig = samples[*dump.imu.trigger_sample];
-  const auto t_trig_scn = scenario_time_of(dir + "/mpu_log.csv", dump.imu.samples[*dump.imu.trigger_sample]);
-  ASSERT_TRUE(t_trig_scn);
+  const auto offset = bbx_test::rig_clock_offset(dir + "/mpu_log.csv", dump.imu.samples, *dump.imu.trigger_sample);
+  ASSERT_TRUE(offset);
+  const double t_trig_scn = trig.t_s + *offset;
   const bbx::sim::Trajectory traj(scenario);
   ASSERT_FALSE(traj.crashes().empty());
   const double t0_scn = traj.crashes().front().t0_s;
-  const double t0_dump = trig.t_s + (t0_scn - *t_trig_scn);
+  const double t0_dump = trig.t_s + (t0_scn - t_trig_scn);
   const double truth_kmh = traj.at(t0_scn).speed_mps * 3.6;
   const auto v = bbx::nav::state_at(r, t0_dump);
   ASSERT_TRUE(v);

@@ -15,6 +15,8 @@ ordered_json opt(const std::optional<T>& v) {
 }
 
 double r3(double x) { return std::round(x * 1000.0) / 1000.0; }
+// Times of a microsecond scale (the PPS-mapped UTC error): rounded to 1 us, never to 0 ms.
+double r6(double x) { return std::round(x * 1e6) / 1e6; }
 
 ordered_json mounting_json(const vehicle::Mounting& m) {
   ordered_json j;
@@ -56,7 +58,7 @@ std::string event_json(const Analysis& a) {
     x["time_zero_axis"] = e.time_zero_axis;
     x["time_from_previous_s"] = e.time_from_previous_s ? ordered_json(r3(*e.time_from_previous_s)) : ordered_json(nullptr);
     x["time_zero_utc"] = opt(e.time_zero_utc);
-    x["time_zero_utc_error_s"] = r3(e.utc_error_s);
+    x["time_zero_utc_error_s"] = r6(e.utc_error_s);
     x["end_s"] = r3(e.end_s);
     x["end_found"] = e.end_found;
     x["device_trigger_s"] = opt(e.device_trigger_s);

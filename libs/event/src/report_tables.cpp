@@ -82,7 +82,7 @@ std::string summary(const Analysis& a) {
   s += fmt::format("events (Part 563: delta-V >= 8 km/h within 150 ms): {}\n", a.events.size());
   for (const auto& e : a.events) {
     s += fmt::format("\nEVENT {}  time zero t = {:.3f} s ({}){}\n", e.number, e.time_zero_s,
-                     e.time_zero_utc ? *e.time_zero_utc + fmt::format(" +- {:.0f} ms", e.utc_error_s * 1000.0)
+                     e.time_zero_utc ? *e.time_zero_utc + fmt::format(" +- {:.1f} ms", e.utc_error_s * 1000.0)
                                      : std::string("UTC unknown"),
                      e.time_from_previous_s ? fmt::format(", {:.2f} s after event {}", *e.time_from_previous_s, e.number - 1) : "");
     s += fmt::format("  end of event      {:.0f} ms after time zero{}\n", e.pulse_duration_ms,
