@@ -7,12 +7,16 @@ set(bbx_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-rec
 # Instrument the parser itself for coverage and sanitizers, not only the harness.
 target_compile_options(bbx_parse PRIVATE ${bbx_fuzz_flags})
 
-add_executable(bbx_parse_fuzz parse_fuzz.cpp)
-target_link_libraries(bbx_parse_fuzz PRIVATE bbx::parse)
-target_compile_options(bbx_parse_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
-                       -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
-target_link_options(bbx_parse_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-bbx_target_warnings(bbx_parse_fuzz)
+# The dump reader, and bbx-parse's writers on its result (two targets: the writers' fixed cost per
+# call would slow the reader's target 10-fold).
+foreach(target parse parse_outputs)
+  add_executable(bbx_${target}_fuzz ${target}_fuzz.cpp)
+  target_link_libraries(bbx_${target}_fuzz PRIVATE bbx::parse)
+  target_compile_options(bbx_${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  target_link_options(bbx_${target}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  bbx_target_warnings(bbx_${target}_fuzz)
+endforeach()
 
 # Readers of the other formats (issue 9): imu.csv, calibration JSON, scenario JSON, MATLAB txt.
 foreach(lib bbx_io bbx_calib bbx_fusion bbx_sim)

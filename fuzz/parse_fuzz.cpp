@@ -1,38 +1,22 @@
-// libFuzzer harness for the whole parse entry point and the output writers: no input may crash,
-// leak, hang, trip a sanitizer or break the line accounting (docs/dump-format.md section 8).
+// libFuzzer harness for the dump reader (parse_dump): no input may crash, leak, hang, trip a
+// sanitizer or break the line accounting (docs/dump-format.md section 8); every diagnostic names a
+// line of the input and says something. The writers of bbx-parse's outputs run on the parse
+// result in bbx_parse_outputs_fuzz (parse_outputs_fuzz.cpp): their fixed cost per call would hold
+// this target far below its 2,000 exec/s (fuzz/README.md).
 #include <bbx/parse/dump.hpp>
-#include <bbx/parse/export.hpp>
 
 #include <cstddef>
 #include <cstdint>
-#include <sstream>
 #include <string_view>
 
-namespace {
-
-bool reconciles(const bbx::parse::ParseResult& r) {
-  std::size_t sum = r.counts.structural + r.counts.console + r.counts.unknown;
-  for (const auto s : bbx::parse::all_sections) {
-    const auto& c = r.counts.of(s);
-    if (c.lines != c.accepted + c.rejected) return false;
-    sum += c.lines + c.blank;
-  }
-  return sum == r.counts.total_lines;
-}
-
-}  // namespace
+#include "reconciles.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   const bbx::parse::ParseResult r = bbx::parse::parse_dump(bytes);
-  if (!reconciles(r)) __builtin_trap();
+  if (!bbx::fuzz::reconciles(r)) __builtin_trap();
   for (const auto& d : r.diagnostics) {
     if (d.line > r.counts.total_lines || d.message.empty()) __builtin_trap();
   }
-  std::ostringstream sink;
-  bbx::parse::write_imu_csv(sink, r);
-  bbx::parse::write_gps_csv(sink, r);
-  sink << bbx::parse::factory_json(r) << bbx::parse::poweron_json(r)
-       << bbx::parse::report_json(r, {});
   return 0;
 }

@@ -3,7 +3,7 @@
 #  1. installs the Debian packages (scripts/install-deps.sh),
 #  2. builds Release and runs the whole ctest suite (unit + e2e),
 #  3. builds the unit tests with AddressSanitizer + UndefinedBehaviorSanitizer and runs them,
-#  4. runs the five reader fuzzers (libFuzzer, clang) for BBX_FUZZ_SECONDS (default 90) in total (split in fuzz/run.sh).
+#  4. runs the reader fuzzers (libFuzzer, clang; five readers + the dump writers) for BBX_FUZZ_SECONDS (default 90) in total (split in fuzz/run.sh).
 # Build trees: build/release, build/asan, build/fuzz. Exit status non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -13,6 +13,8 @@
 #include <bbx/calib/command.hpp>
 #include <bbx/io/input.hpp>
 #include <bbx/io/output.hpp>
+#include <bbx/io/sidecar.hpp>
+#include <bbx/parse/damage.hpp>
 
 #include "cli.hpp"
 #include "options.hpp"
@@ -39,9 +41,26 @@ ExitCode run(Options& o) {
   const calib::Calibration start = calib::start_calibration(sp);
   const calib::MatlabScales scales{o.csv.accel_fs_code, o.csv.gyro_fs_code, o.csv.mag_output_bits};
   o.fit.method = o.method;
+  // A damaged dump is used, never silently (its damage on stderr; apply also records it).
+  const auto load = [&](bool dump_only) {
+    auto s = dump_only ? calib::load_dump(*in) : calib::load_samples(*in, o.csv);
+    if (s.dump) for (const auto& w : parse::damage_warnings(*s.dump)) app::warning("bbx-calib", w);
+    return s;
+  };
   calib::CommandResult r;
   if (o.command == "apply") {
-    outs.write(o.output, calib::apply_command(calib::load_samples(*in, o.csv), *cal));
+    if (o.meta.empty()) o.meta = io::default_sidecar_path(o.output);
+    if (!o.meta.empty()) outs.claim(o.meta);
+    const calib::ApplyResult a = calib::apply_command(calib::load_samples(*in, o.csv), *cal);
+    for (const auto& w : a.warnings) app::warning("bbx-calib", w);
+    if (o.meta.empty()) {
+      outs.write(o.output, a.csv);
+    } else {  // both or neither
+      const auto csv = outs.open(o.output), meta = outs.open(o.meta);
+      csv->stream() << a.csv;
+      meta->stream() << a.sidecar.dump(2) << '\n';
+      io::commit_all({&csv, &meta});
+    }
     return ExitCode::ok;
   } else if (o.command == "export") {
     const auto files = calib::export_files(calib::read_calibration_input(*cal), scales);
@@ -55,14 +74,14 @@ ExitCode run(Options& o) {
     r = calib::import_command({acel ? &*acel : nullptr, giro ? &*giro : nullptr, mag ? &*mag : nullptr},
                               start, {scales, o.fit.field_uT});
   } else if (o.command == "check") {
-    r = calib::check_command(calib::load_samples(*in, o.csv), calib::read_calibration_input(*cal),
+    r = calib::check_command(load(false), calib::read_calibration_input(*cal),
                              o.calib_file, o.check);
   } else if (o.command == "selftest") {
-    r = calib::selftest_command(calib::load_dump(*in), o.json);
+    r = calib::selftest_command(load(true), o.json);
   } else if (o.command == "factory") {
-    r = calib::factory_command(calib::load_dump(*in), start, o.fit);
+    r = calib::factory_command(load(true), start, o.fit);
   } else {
-    const auto samples = calib::load_samples(*in, o.csv);
+    const auto samples = load(false);
     r = o.command == "gyro"    ? calib::gyro_command(samples, start, o.fit)
         : o.command == "accel" ? calib::accel_command(samples, start, o.fit)
                                : calib::mag_command(samples, start, o.fit);

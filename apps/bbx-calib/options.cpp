@@ -40,6 +40,8 @@ void declare_options(CLI::App& app, Options& o) {
   auto* apply = input_command(app, o, "apply", "write a calibrated CSV from an input and a calibration file", false);
   apply->add_option("-c,--calib", o.calib_file, "calibration file")->required();
   apply->add_option("-o,--output", o.output, "CSV to write (default - = stdout)");
+  apply->add_option("--meta", o.meta, "sidecar JSON with the provenance (default: the output with .csv "
+                                      "replaced by .json; with -o - only if given)");
   auto* check = input_command(app, o, "check", "evaluate a calibration on new data (exit 7 if a check gate fails)", false);
   check->add_option("-c,--calib", o.calib_file, "calibration file")->required();
   check->add_option("--gravity-mps2", o.check.gravity_mps2, "magnitude |a| should have")->capture_default_str();

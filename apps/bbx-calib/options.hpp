@@ -10,7 +10,7 @@
 namespace bbx::calib_app {
 
 struct Options {
-  std::string command, input, output, base, calib_file, method, date, acel, giro, mag, dir;
+  std::string command, input, output, meta, base, calib_file, method, date, acel, giro, mag, dir;
   bool json = false, force = false;
   calib::CsvInputParams csv;
   calib::FitCommandParams fit;

@@ -16,6 +16,7 @@
 #include <bbx/event/report.hpp>
 #include <bbx/io/input.hpp>
 #include <bbx/io/output.hpp>
+#include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/vehicle/mounting.hpp>
 #include <bbx/version.hpp>
@@ -64,6 +65,10 @@ int main(int argc, char** argv) {
     }
     bbx::event::Analysis a = bbx::event::analyze(samples, dump.gps.records, info, mounting);
     for (auto& s : assumed) a.limitations.push_back(s);
+    for (auto& w : bbx::parse::damage_warnings(dump)) {  // nothing lost silently (issue 9)
+      bbx::app::warning("bbx-event", w);
+      a.limitations.push_back(std::move(w));
+    }
     if (calib_path.empty()) a.limitations.emplace_back("no calibration file: datasheet scale, sensor offsets uncorrected");
     else a.limitations.push_back(fmt::format("calibration: {}", calib_path));
 

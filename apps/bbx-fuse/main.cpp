@@ -11,19 +11,10 @@
 #include <bbx/fusion/fuse_input.hpp>
 #include <bbx/io/input.hpp>
 #include <bbx/io/output.hpp>
+#include <bbx/io/sidecar.hpp>
 
 #include "cli.hpp"
 
-namespace {
-
-std::string default_meta_path(const std::string& output_path) {
-  const std::string suffix = ".csv";
-  if (output_path.size() > suffix.size() && output_path.ends_with(suffix))
-    return output_path.substr(0, output_path.size() - suffix.size()) + ".json";
-  return output_path + ".json";
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   bbx::fusion::FuseInputParams params;
@@ -81,7 +72,7 @@ int main(int argc, char** argv) {
       calib = bbx::io::read_input(calib_path);
       outs.protect(*calib);
     }
-    if (meta_path.empty() && output_path != "-") meta_path = default_meta_path(output_path);
+    if (meta_path.empty()) meta_path = bbx::io::default_sidecar_path(output_path);
     outs.claim(output_path);
     if (!meta_path.empty()) outs.claim(meta_path);
     const auto csv = outs.open(output_path);

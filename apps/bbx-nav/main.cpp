@@ -16,6 +16,7 @@
 #include <bbx/io/output.hpp>
 #include <bbx/nav/nav_output.hpp>
 #include <bbx/nav/navigate.hpp>
+#include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/vehicle/mounting.hpp>
 #include <bbx/version.hpp>
@@ -75,7 +76,9 @@ int main(int argc, char** argv) {
     if (!dump.is_dump || dump.imu.samples.size() < 2)
       throw Failure(ExitCode::invalid, dump_path + ": not a dump or fewer than 2 IMU samples");
     nlohmann::json meta{{"tool", "bbx-nav"}, {"bbx_version", bbx::version_string}, {"git_hash", bbx::git_hash},
-                        {"input", {{"path", dump_path}, {"sha256", in.sha256}, {"parse_errors", dump.error_count()}}}};
+                        {"input", {{"path", dump_path}, {"sha256", in.sha256}, {"parse_errors", dump.error_count()},
+                                   {"damage", bbx::parse::damage_warnings(dump)}}}};
+    for (const auto& w : bbx::parse::damage_warnings(dump)) bbx::app::warning("bbx-nav", w);
     bbx::calib::Calibration calib;
     if (calib_in) {
       calib = bbx::calib::read_calibration_input(*calib_in);

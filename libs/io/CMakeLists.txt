@@ -5,6 +5,7 @@ add_library(bbx_io
   src/file_kind.cpp
   src/input.cpp
   src/output.cpp
+  src/sidecar.cpp
 )
 add_library(bbx::io ALIAS bbx_io)
 target_include_directories(bbx_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

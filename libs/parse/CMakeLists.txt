@@ -2,6 +2,7 @@
 add_library(bbx_parse
   src/crc16.cpp
   src/cross_checks.cpp
+  src/damage.cpp
   src/diagnostic.cpp
   src/dump_writer.cpp
   src/event_records.cpp

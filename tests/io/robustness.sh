@@ -146,6 +146,77 @@ row scenario "bbx-sim: number overflowing a double" 4 '$sim $in/scen_overflow.js
 # ---- usage (2, option named) ----
 row usage "bbx-calib: unknown subcommand named" 2 '$calib frobnicate x; r=$?; grep -q frobnicate $W/stderr || exit 99; exit $r'
 
+# ---- bit flips in every structural line (docs/dump-format.md 3.1; the copies: tests/io/bitflips.pl) ----
+# Each flipped copy lives in $flips (outside $in) and must be byte-identical after its row.
+# flip_row NAME FILE EXPECTED COMMAND [POSTCONDITION]; prints only failures, then one summary line.
+flips=$W/flips
+mkdir -p "$flips"
+export flips
+flip_failures=0
+flip_row() {
+  local name=$1 file=$2 want=$3 cmd=$4 post=${5:-true} got h0 why=""
+  cases=$((cases + 1))
+  h0=$(sha256sum < "$file")
+  F=$file timeout 60 bash -c "$cmd" >"$W/stdout" 2>"$W/stderr"
+  got=$?
+  [ "$got" = "$want" ] || why="exit $got, expected $want"
+  [ "$(sha256sum < "$file")" = "$h0" ] || why="$why; the INPUT CHANGED"
+  F=$file bash -c "$post" >/dev/null 2>&1 || why="$why; postcondition failed: $post"
+  if [ -n "$(find "$out" "$flips" -name '.*bbx-tmp-*' 2>/dev/null)" ]; then
+    why="$why; temporary file left"
+    find "$out" "$flips" -name '.*bbx-tmp-*' -delete
+  fi
+  if [ -n "$why" ]; then
+    printf 'FAIL %-12s %-48s %s\n     %s\n' bitflip "$name $(basename "$file")" "$why" "$(head -c 300 "$W/stderr")"
+    failures=$((failures + 1)) flip_failures=$((flip_failures + 1))
+  fi
+}
+# flips TOOL MODE DUMP EXPECTED COMMAND POSTCONDITION: one row per flipped copy of DUMP. EXPECTED
+# is the exit code, optionally followed by KIND=CODE for line kinds that expect another code (then
+# without the postcondition); a flip the manifest marks `same` (a checksum hex letter in the other
+# case) must give exit 0.
+flips() {
+  local tool=$1 mode=$2 dump=$3 spec=$4 cmd=$5 post=$6 dir n=0 before_fail=$flip_failures t0=$SECONDS
+  local want=${spec%% *} w p
+  dir=$flips/$tool-$(basename "$dump" .txt)
+  mkdir -p "$dir"
+  perl "$src/tests/io/bitflips.pl" "$mode" "$dump" "$dir" > "$dir.manifest" || { echo "FAIL bitflips.pl"; failures=$((failures + 1)); return; }
+  while read -r file kind line byte bit expect; do
+    n=$((n + 1))
+    if [ "$expect" = same ]; then
+      flip_row "$tool ($kind line $line byte $byte bit $bit, same line)" "$dir/$file" 0 "$cmd" 'true'
+    else
+      w=$want p=$post
+      case " $spec " in *" $kind="*) w=${spec#* $kind=} w=${w%% *} p=true ;; esac
+      flip_row "$tool ($kind line $line byte $byte bit $bit)" "$dir/$file" "$w" "$cmd" "$p"
+    fi
+  done < "$dir.manifest"
+  printf '%s   %-12s %-48s %s\n' "$([ $flip_failures = $before_fail ] && echo ok || echo FAIL)" bitflip \
+    "$tool: $n flips ($mode) of $(basename "$dump")" "exit $spec (0 if same), flipped inputs identical, $((SECONDS - t0)) s"
+}
+corpus=$src/fuzz/corpus/dump
+damage='grep -q "parse errors" $W/stderr'
+# bbx-parse --strict: every structural and header line of a format-2 dump with h, e, m and g, plus
+# one record of each kind per section; one flip per line kind of format-2 f and l sections and of a
+# format-1 dump (l, m, g). Exit 7: an error diagnostic.
+for d in seed-f2-hemg seed-f2-l seed-f2-factory-f seed-f1-all-but-f; do
+  mode=kinds
+  [ $d = seed-f2-hemg ] && mode=structural
+  flips bbx-parse $mode "$corpus/$d.txt" 7 '$parse $F --strict -o $out/flip-parse' 'test -s $out/flip-parse/parse-report.json'
+done
+# Every other tool that reads a dump: one flip per line kind (version, begin, end, end marker,
+# header, named field, sample, GPS, event record) of a format-2 rig dump. The accepted samples are
+# used (exit 0) and the damage is never silent: a warning on stderr and a record in the output.
+e2e=$src/testdata/rig/e2e_short_crash/dump.txt
+flips bbx-fuse kinds "$e2e" 0 '$fuse $F -o $out/flip.csv' "$damage"' && jq -e ".input.parse_errors > 0" $out/flip.json'
+flips bbx-nav kinds "$e2e" 0 '$nav $F --mounting seed -o $out/flipn.csv' "$damage"' && jq -e ".input.parse_errors > 0" $out/flipn.json'
+flips bbx-event kinds "$e2e" 0 '$event $F --mounting seed -q -o $out/flipe' "$damage"' && jq -e "[.limitations[] | test(\"parse errors\")] | any" $out/flipe/event.json'
+flips bbx-calib-apply kinds "$e2e" 0 '$calib apply $F -c $in/calib.json -o $out/flipa.csv' "$damage"' && jq -e ".input.parse_errors > 0" $out/flipa.json'
+flips bbx-calib-gyro kinds "$e2e" 0 '$calib gyro $F --force' "$damage"
+# The factory dump has only an f section: a damaged #[f loses the whole record (exit 4, said so).
+flips bbx-calib-selftest kinds "$in/factory.txt" '0 begin=4' '$calib selftest $F' "$damage"
+flips bbx-calib-factory kinds "$in/factory.txt" '0 begin=4' '$calib factory $F -o $out/flipc.json --date 2026-01-01T00:00:00Z' "$damage"
+
 # ---- disk full: a 64 KiB tmpfs (skipped with a message when it cannot be mounted) ----
 mkdir -p "$full"
 if mount -t tmpfs -o size=64k tmpfs "$full" 2>/dev/null; then

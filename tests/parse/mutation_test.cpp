@@ -2,6 +2,7 @@
 // line number and the counts reconcile. Exhaustive over every record line of two dumps.
 #include <bbx/parse/dump.hpp>
 
+#include <cctype>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -109,6 +110,34 @@ TEST_P(Mutation, DeleteDuplicateAlterEveryRecordLine) {
       EXPECT_TRUE(records_accounted(r));
     }
   }
+}
+
+// Every single-bit flip of every byte of a structural line (version, begin, end, end marker) is an
+// error somewhere (docs/dump-format.md section 3.1): the dump's structure carries no checksum, so a
+// flip must never pass as console text or as an unknown section (`#[m` -> `#[i`, `#[l` -> `#[h`...).
+TEST_P(Mutation, EveryBitFlipOfAStructuralLineIsAnError) {
+  const auto lines = split_lines(bbx::parse::test::read(bbx::parse::test::testdata(GetParam())));
+  std::size_t flips = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    const bool structural = l.starts_with("#[") || (l.size() >= 3 && l[1] == ']' && l[2] == '#');
+    if (!structural) continue;
+    for (std::size_t at = 0; at < l.size(); ++at) {
+      for (int bit = 0; bit < 8; ++bit) {
+        auto m = lines;
+        m[i][at] = static_cast<char>(static_cast<unsigned char>(l[at]) ^ (1u << bit));
+        const char c = m[i][at];
+        // A hex letter of the end line's checksum in the other case is the same line (section 2).
+        const bool crc_case = at + 4 >= l.size() && l.find(" *") != std::string::npos &&
+                              bit == 5 && std::isxdigit(static_cast<unsigned char>(c)) != 0;
+        if (crc_case) continue;
+        const ParseResult r = parse_dump(join(m));
+        ++flips;
+        EXPECT_GT(r.error_count(), 0u) << "line " << i + 1 << " '" << l << "' -> '" << m[i] << "'";
+      }
+    }
+  }
+  EXPECT_GT(flips, 100u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Testdata, Mutation,

@@ -91,6 +91,9 @@ CommandResult factory_command(const SampleInput& in, Calibration c, const FitCom
   const FactoryInputs f = factory_inputs(in.dump->factory);
   std::vector<std::string> missing = f.missing;
   const SelfTests s = self_tests(in, f, missing);
+  if (!f.averages && !f.six_point_mps2 && !f.mag_min_max_uT && !s.imu && !s.mag)
+    throw io::Failure(io::ExitCode::invalid, in.path + ": the dump has no factory calibration record "
+                                                       "(#[f f]#): nothing to calibrate");
   c.provenance.input_path = in.path;
   c.provenance.input_sha256 = in.sha256;
   c.imu_self_test = s.imu;

@@ -10,6 +10,8 @@
 #include <bbx/calib/calibration_validity.hpp>
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/calib/report_text.hpp>
+#include <bbx/parse/damage.hpp>
+#include <bbx/version.hpp>
 
 namespace bbx::calib {
 
@@ -21,12 +23,41 @@ Calibration read_calibration_input(const io::Input& in) {
   }
 }
 
-std::string apply_command(const SampleInput& in, const io::Input& calib_file) {
+ApplyResult apply_command(const SampleInput& in, const io::Input& calib_file) {
   const Calibration c = read_calibration_input(calib_file);
-  const auto out = apply_calibration(c, in.table.samples);
+  ApplyResult r;
   // The header is the CSV's first line (docs/bbx-parse.md "Reading imu.csv"): no provenance
-  // comment, so every CSV reader takes it with default options.
-  return write_sample_csv(out);
+  // comment, so every CSV reader takes it with default options; provenance is in the sidecar.
+  r.csv = write_sample_csv(apply_calibration(c, in.table.samples));
+  nlohmann::ordered_json input{{"path", in.path}, {"sha256", in.sha256},
+                               {"format", in.is_dump ? "dump" : "csv"},
+                               {"samples", in.table.samples.size()}};
+  if (in.dump) {
+    r.warnings = parse::damage_warnings(*in.dump, "calibrated");
+    input["parse_errors"] = in.dump->error_count();
+    input["missing_samples"] = in.dump->imu.missing_samples;
+  }
+  const auto& p = c.provenance;
+  if (p.forced) r.warnings.emplace_back("the calibration file was written with --force despite failed quality gates");
+  const auto corrected = [&](bool calibrated, bool present) { return calibrated && present; };
+  r.sidecar = {{"tool", "bbx-calib"},
+               {"command", "apply"},
+               {"bbx_version", bbx::version_string},
+               {"git_hash", bbx::git_hash},
+               {"input", input},
+               {"calibration",
+                {{"path", calib_file.name},
+                 {"sha256", calib_file.sha256},
+                 {"file_provenance",
+                  {{"tool", p.tool}, {"tool_version", p.tool_version}, {"git_hash", p.git_hash},
+                   {"created_utc", p.created_utc}, {"command", p.command},
+                   {"input_sha256", p.input_sha256}, {"forced", p.forced}}},
+                 {"gyro_corrected", corrected(c.gyro.calibrated, in.table.has_gyro)},
+                 {"accel_corrected", corrected(c.accel.calibrated, in.table.has_accel)},
+                 {"mag_corrected", corrected(c.mag.calibrated, in.table.has_mag)}}},
+               {"output", {{"rows", in.table.samples.size()}, {"header_line", 1}}},
+               {"warnings", r.warnings}};
+  return r;
 }
 
 CommandResult import_command(const MatlabInputs& in, Calibration c, const ImportParams& p) {

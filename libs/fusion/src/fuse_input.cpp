@@ -12,6 +12,7 @@
 #include <bbx/calib/command.hpp>
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/fusion/orientation_csv.hpp>
+#include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/parse/imu_csv.hpp>
 #include <bbx/version.hpp>
@@ -80,15 +81,9 @@ Samples read_samples(const io::Input& input, bool is_dump, bool marg, std::vecto
     s.dump = parse::parse_dump(input.bytes, popt);
     const auto& d = *s.dump;
     if (!d.is_dump) throw Failure(ExitCode::invalid, input.name + ": not a bbx dump");
-    if (d.error_count() > 0)
-      warnings.push_back(fmt::format("the dump has {} parse errors (bbx-parse reports them); fused "
-                                     "the {} accepted samples", d.error_count(), d.imu.samples.size()));
+    for (auto& w : parse::damage_warnings(d, "fused")) warnings.push_back(std::move(w));
     if (d.imu.missing_samples > 0)
-      warnings.push_back(fmt::format("{} of {} recorded samples are missing from the dump; the filter "
-                                     "steps over them with the nominal period",
-                                     d.imu.missing_samples, d.imu.expected_samples));
-    if (!d.imu.chronological)
-      warnings.emplace_back("the dump's ring buffer could not be unrolled: samples are in address order");
+      warnings.emplace_back("the filter steps over the missing samples with the nominal period");
     s.samples = d.imu.samples;
     s.meta = {{"format", "dump"}, {"parse_errors", d.error_count()},
               {"parse_warnings", d.warning_count()}, {"missing_samples", d.imu.missing_samples}};

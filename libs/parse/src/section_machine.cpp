@@ -62,9 +62,10 @@ class Parser {
       diag(Severity::warning, DiagKind::no_final_newline, no, open_ ? sname(*open_) : "", "",
            "the last line has no line terminator: the dump may be truncated mid-line");
     }
-    if (unknown_ != 0) {
-      diag(Severity::warning, DiagKind::unclosed_section, no, std::string(1, unknown_), "",
-           fmt::format("unknown section '{}' opened at line {} not closed at end of input",
+    if (unknown_ != 0) {  // an error: its lines are lost (docs/dump-format.md section 3)
+      diag(Severity::error, DiagKind::unclosed_section, no, std::string(1, unknown_), "",
+           fmt::format("unknown section '{}' opened at line {} not closed at end of input: its "
+                       "lines were skipped (a damaged begin line?)",
                        unknown_, open_line_));
       unknown_ = 0;
     }
@@ -123,8 +124,9 @@ class Parser {
         ++r_.counts.unknown;
         return;
       }
-      diag(Severity::warning, DiagKind::unclosed_section, no, std::string(1, unknown_), "",
-           fmt::format("unknown section '{}' opened at line {} not closed before this line",
+      diag(Severity::error, DiagKind::unclosed_section, no, std::string(1, unknown_), "",
+           fmt::format("unknown section '{}' opened at line {} not closed before this line: its "
+                       "lines were skipped (a damaged begin line?)",
                        unknown_, open_line_));
       unknown_ = 0;
     }

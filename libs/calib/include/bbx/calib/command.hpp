@@ -73,8 +73,15 @@ namespace bbx::calib {
 /// (calibration_validity.hpp). Throws io::Failure(invalid) naming the file and the field.
 [[nodiscard]] Calibration read_calibration_input(const io::Input& in);
 
-/// `apply`: the calibrated samples as CSV, with a provenance comment line.
-[[nodiscard]] std::string apply_command(const SampleInput& in, const io::Input& calib_file);
+/// `apply`: the calibrated samples as CSV (header on line 1, no comment) and its sidecar JSON with
+/// the provenance (docs/calibration-file.md "apply"): tool and version, input and calibration file
+/// paths and SHA-256, the calibration file's own provenance, what was corrected, the dump's damage.
+struct ApplyResult {
+  std::string csv;
+  nlohmann::ordered_json sidecar;
+  std::vector<std::string> warnings;  ///< also in sidecar["warnings"]
+};
+[[nodiscard]] ApplyResult apply_command(const SampleInput& in, const io::Input& calib_file);
 
 struct MatlabInputs {
   const io::Input* acel = nullptr;  ///< calib_acel.txt
