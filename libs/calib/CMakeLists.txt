@@ -26,6 +26,7 @@ add_library(bbx_calib
   src/fit_commands.cpp
   src/report_text.cpp
   src/sample_input.cpp
+  src/sample_limits.cpp
 )
 add_library(bbx::calib ALIAS bbx_calib)
 target_include_directories(bbx_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

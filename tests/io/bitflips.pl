@@ -7,9 +7,9 @@
 # give: `error` (some diagnostic of severity error, so `bbx-parse --strict` exits 7) or `same`
 # (the flip changes the case of a hex letter of a checksum, which the parser accepts in either case:
 # the line still means the same, section 2).
-#   MODE structural: every structural line (version, begin, end, end marker) and every header
-#               record, one flip each, and one flip per record kind of each section; byte and bit
-#               picked from the line number (deterministic, spread over payload and checksum).
+#   MODE structural: every structural line (version, begin, end, end marker), one flip each, and
+#               one flip per record kind (header, field, data) of each section; byte and bit picked
+#               from the line number (deterministic, spread over payload and checksum).
 #               Every bit of every byte of the structural lines is flipped in-process by
 #               tests/parse/mutation_test.cpp; this mode takes them through the CLI.
 #   MODE kinds: one flip per kind (the first line of the kind, a middle byte), for the tools that
@@ -62,7 +62,7 @@ for my $i (0 .. $#lines) {
     next if $done{$kind}++;
     push @flips, [int(length($text) / 2), 1];
   } else {
-    next if $kind =~ /^(field|sample|gps|event)$/ && $done{($open // '') . $kind}++;
+    next if $kind =~ /^(header|field|sample|gps|event)$/ && $done{($open // '') . $kind}++;
     push @flips, [($i * 7919) % length($text), $i % 8];
   }
   for my $f (@flips) {

@@ -59,7 +59,7 @@ row() {
   local why=""
   [ "$got" = "$want" ] || why="exit $got, expected $want"
   [ "$(hashes)" = "$before" ] || why="$why; an INPUT CHANGED"
-  bash -c "$post" 2>/dev/null || why="$why; postcondition failed: $post"
+  bash -c "$post" >/dev/null 2>&1 || why="$why; postcondition failed: $post"
   if [ -n "$(find "$out" "$in" -name '.*bbx-tmp-*' 2>/dev/null)" ]; then
     why="$why; temporary file left"
     find "$out" "$in" -name '.*bbx-tmp-*' -delete
@@ -76,6 +76,9 @@ row() {
 row collision "bbx-parse: input inside -o under an output name" 6 '$parse $in/imu.csv -o $in'
 row collision "bbx-calib factory: -o is the input" 6 '$calib factory $in/factory.txt -o $in/factory.txt'
 row collision "bbx-calib apply: -o is the calibration" 6 '$calib apply $in/crash_imu.csv -c $in/calib.json -o $in/calib.json'
+row collision "bbx-calib apply: default sidecar is the calibration" 6 '$calib apply $in/crash_imu.csv -c $in/calib.json -o $in/calib.csv' '! test -e $in/calib.csv'
+row collision "bbx-calib apply: --meta is the input" 6 '$calib apply $in/crash_imu.csv -c $in/calib.json -o $out/ap.csv --meta $in/crash_imu.csv' '! test -e $out/ap.csv'
+row success "bbx-calib apply: CSV and sidecar with provenance" 0 '$calib apply $in/crash.txt -c $in/calib.json -o $out/ap.csv' 'test -s $out/ap.csv && jq -e ".input.sha256 == \"$(sha256sum < $in/crash.txt | cut -d" " -f1)\" and .calibration.sha256 == \"$(sha256sum < $in/calib.json | cut -d" " -f1)\" and (.bbx_version | length > 0)" $out/ap.json'
 row collision "bbx-calib gyro: --base is -o" 6 '$calib gyro $in/crash.txt --base $in/calib.json -o $in/calib.json'
 row collision "bbx-calib import: -o is an input" 6 '$calib import --giro $in/calib_giro.txt -o $in/calib_giro.txt'
 row collision "bbx-fuse: -o is the input" 6 '$fuse $in/crash.txt -o $in/crash.txt'
@@ -99,6 +102,13 @@ row invalid "bbx-event: invalid calibration" 4 '$event $in/crash.txt --calib $in
 # ---- symlinked / special output on failure (victims untouched) ----
 row symlink "bbx-fuse fails: -o symlink, target untouched" 4 '$fuse $in/notadump.txt -o $out/link.csv' 'test -L $out/link.csv && grep -q victim $out/victim'
 row symlink "bbx-calib refused: -o symlink, target untouched" 5 '$calib gyro $in/crash.txt -o $out/link.csv' 'test -L $out/link.csv && grep -q victim $out/victim'
+row symlink "bbx-nav fails: -o symlink, target untouched" 4 '$nav $in/notadump.txt -o $out/link.csv --meta $out/nm.json' 'test -L $out/link.csv && grep -q victim $out/victim && ! test -e $out/nm.json'
+row symlink "bbx-sim refused: --truth symlink, target untouched" 4 '$sim $in/scen_long.json --truth $out/link.csv --samples $out/s3.csv' 'test -L $out/link.csv && grep -q victim $out/victim && ! test -e $out/s3.csv'
+row symlink "bbx-calib apply fails: -o symlink, target untouched" 4 '$calib apply $in/crash_imu.csv -c $in/cal_singular.json -o $out/link.csv --meta $out/am.json' 'test -L $out/link.csv && grep -q victim $out/victim && ! test -e $out/am.json'
+row symlink "bbx-event: -o a symlink to a file, target untouched" 6 '$event $in/crash.txt -q -o $out/link.csv' 'test -L $out/link.csv && grep -q victim $out/victim'
+row symlink "bbx-parse: -o a symlink to a file, target untouched" 6 '$parse $in/crash.txt -o $out/link.csv' 'test -L $out/link.csv && grep -q victim $out/victim'
+row special "bbx-nav fails: -o /dev/null kept" 4 '$nav $in/notadump.txt -o /dev/null --meta /dev/null' 'test -c /dev/null'
+row special "bbx-calib apply fails: -o /dev/null kept" 4 '$calib apply $in/crash_imu.csv -c $in/cal_singular.json -o /dev/null --meta /dev/null' 'test -c /dev/null'
 row special "bbx-fuse fails: -o /dev/null kept" 4 '$fuse $in/notadump.txt -o /dev/null --meta /dev/null' 'test -c /dev/null'
 row special "bbx-fuse: -o /dev/null written" 0 '$fuse $in/crash.txt -o /dev/null --meta /dev/null' 'test -c /dev/null'
 row special "bbx-parse: -o a file, not a directory" 6 '$parse $in/crash.txt -o $out/victim' 'grep -q victim $out/victim'
@@ -132,6 +142,14 @@ row calibmatrix "bbx-fuse: reflecting accel matrix" 4 '$fuse $in/crash.txt --cal
 row calibmatrix "bbx-fuse: negative definite soft iron" 4 '$fuse $in/crash.txt --calib $in/cal_negdef.json -o $out/a.csv'
 row calibmatrix "bbx-calib check: reflecting accel matrix" 4 '$calib check $in/crash.txt -c $in/cal_reflect.json'
 row calibmatrix "bbx-calib export: singular accel matrix" 4 '$calib export -c $in/cal_singular.json --dir $out'
+row absurd "bbx-nav: gyro bias 1e200 in calib.json" 4 '$nav $in/crash.txt --calib $in/cal_bias.json -o $out/a.csv' '! test -e $out/a.csv'
+row absurd "bbx-event: gyro bias 1e200 in calib.json" 4 '$event $in/crash.txt --calib $in/cal_bias.json -q -o $out/ab' '! test -e $out/ab/event.json'
+row absurd "bbx-calib check: gyro 1e200 in a CSV, line named" 4 '$calib check $in/absurd.csv -c $in/calib.json; r=$?; grep -q "line 4" $W/stderr || exit 99; exit $r'
+row absurd "bbx-calib gyro: gyro 1e200 in a CSV" 4 '$calib gyro $in/absurd.csv -o $out/ag.json' '! test -e $out/ag.json'
+row calibmatrix "bbx-nav: reflecting accel matrix" 4 '$nav $in/crash.txt --calib $in/cal_reflect.json -o $out/a.csv' '! test -e $out/a.csv'
+row calibmatrix "bbx-event: negative definite soft iron" 4 '$event $in/crash.txt --calib $in/cal_negdef.json -q -o $out/ab' '! test -e $out/ab/event.json'
+row calibmatrix "bbx-calib apply: negative definite soft iron" 4 '$calib apply $in/crash_imu.csv -c $in/cal_negdef.json -o $out/a.csv' '! test -e $out/a.csv'
+row calibmatrix "bbx-calib gyro --base: singular accel matrix" 4 '$calib gyro $in/crash.txt --base $in/cal_singular.json -o $out/ag.json' '! test -e $out/ag.json'
 row provenance "bbx-fuse: CSV without bbx provenance" 2 '$fuse $in/foreign.csv -o $out/a.csv'
 row provenance "bbx-fuse: same CSV with --alignment seed" 0 '$fuse $in/foreign.csv --alignment seed -o $out/a.csv' 'test -s $out/a.csv'
 
@@ -196,9 +214,10 @@ flips() {
 }
 corpus=$src/fuzz/corpus/dump
 damage='grep -q "parse errors" $W/stderr'
-# bbx-parse --strict: every structural and header line of a format-2 dump with h, e, m and g, plus
-# one record of each kind per section; one flip per line kind of format-2 f and l sections and of a
-# format-1 dump (l, m, g). Exit 7: an error diagnostic.
+# bbx-parse --strict: every structural line (version, begin, end, end marker) of a format-2 dump
+# with h, e, m and g, plus one record of each kind (header, field, data) per section; one flip per
+# line kind of format-2 f and l sections and of a format-1 dump (l, m, g). Exit 7: an error
+# diagnostic. (Every bit of every structural byte: tests/parse/mutation_test.cpp, in-process.)
 for d in seed-f2-hemg seed-f2-l seed-f2-factory-f seed-f1-all-but-f; do
   mode=kinds
   [ $d = seed-f2-hemg ] && mode=structural
@@ -226,12 +245,15 @@ if mount -t tmpfs -o size=64k tmpfs "$full" 2>/dev/null; then
   row diskfull "bbx-parse: previous complete set kept" 6 '$parse $in/crash.txt -o $full/p' '(cd $full/p && sha256sum -c --quiet $W/previous-set) && [ $(ls -A $full/p | wc -l) = 5 ]'
   row diskfull "bbx-fuse: no CSV, no sidecar" 6 '$fuse $in/crash.txt -o $full/o.csv' '! test -e $full/o.csv && ! test -e $full/o.json'
   row diskfull "bbx-sim: no output" 6 '$sim $in/scenario.json --truth $full/t.csv --samples $full/s.csv' '! test -e $full/t.csv && ! test -e $full/s.csv'
+  row diskfull "bbx-nav: no CSV, no sidecar" 6 '$nav $in/crash.txt --calib $in/calib.json -o $full/n.csv' '! test -e $full/n.csv && ! test -e $full/n.json'
+  row diskfull "bbx-calib apply: no CSV, no sidecar" 6 '$calib apply $in/crash.txt -c $in/calib.json -o $full/a.csv' '! test -e $full/a.csv && ! test -e $full/a.json'
   rm -rf "$full/p"
   head -c 60000 /dev/zero > "$full/filler" 2>/dev/null
+  row diskfull "bbx-event: no output set" 6 '$event $in/crash.txt --calib $in/calib.json -q -o $full/ev' '! test -e $full/ev/event.json'
   row diskfull "bbx-calib factory: no calibration file" 6 '$calib factory $in/factory.txt -o $full/c.json' '! test -e $full/c.json'
   umount "$full"
 else
-  echo "skip diskfull: cannot mount a tmpfs here (not root?); the four disk-full rows did not run"
+  echo "skip diskfull: cannot mount a tmpfs here (not root?); the disk-full rows did not run"
 fi
 
 # ---- garbage dump of 100 MB within the memory bound (3 x input + 64 MiB) ----

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <bbx/calib/sample_limits.hpp>
+
 namespace bbx::calib {
 
 SampleInput load_samples(const io::Input& in, const CsvInputParams& csv) {
@@ -30,6 +32,11 @@ SampleInput load_samples(const io::Input& in, const CsvInputParams& csv) {
     s.table = read_sample_csv(ss, csv);
   } catch (const CsvError& e) {
     throw io::Failure(io::ExitCode::invalid, fmt::format("{}: {}", in.name, e.what()));
+  }
+  // SI values from a file are not bounded by any raw range: an absurd one is refused with its line.
+  for (const auto& sample : s.table.samples) {
+    if (const auto why = impossible_sample(sample, s.table.has_mag))
+      throw io::Failure(io::ExitCode::invalid, fmt::format("{}: {} line {}", in.name, *why, sample.line));
   }
   return s;
 }

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <bbx/calib/sample_limits.hpp>
 #include <bbx/fusion/filter_runs.hpp>
 #include <bbx/imu/scales.hpp>
 #include <bbx/imu/units.hpp>
@@ -23,13 +24,6 @@ const char* filter_name(FilterKind kind) {
 }
 
 namespace {
-
-// Twice the largest full scale of each sensor (MPU-9250 +-16 g / +-2000 dps; AK8963 32760
-// counts x 0.15 uT x the largest ASA factor 1.5): no calibration can make a reading beyond
-// this physically possible, so it is a corrupted or fabricated input, not a hard manoeuvre.
-const double max_accel_mps2 = 2.0 * *imu::accel_full_scale_g(3) * imu::standard_gravity_mps2;
-const double max_gyro_rads = 2.0 * *imu::gyro_full_scale_dps(3) * imu::rad_per_deg;
-const double max_mag_uT = 2.0 * *imu::mag_max_abs_counts(16) * *imu::mag_uT_per_lsb(16) * 1.5;
 
 std::string sample_name(std::size_t k, const imu::ImuSample& s) {
   return fmt::format("sample {} (index {}, line {})", k, s.index, s.line);
@@ -130,16 +124,8 @@ FusionResult fuse(std::span<const imu::ImuSample> samples, const FuseParams& par
 
   for (std::size_t k = 0; k < n; ++k) {
     const auto& s = samples[k];
-    if (!s.accel_mps2.allFinite() || !s.gyro_rads.allFinite() || (marg && !s.mag_uT.allFinite()) ||
-        !std::isfinite(s.t_s))
-      throw std::invalid_argument("non-finite value in " + sample_name(k, s));
-    if (s.accel_mps2.cwiseAbs().maxCoeff() > max_accel_mps2 ||
-        s.gyro_rads.cwiseAbs().maxCoeff() > max_gyro_rads ||
-        (marg && s.mag_uT.cwiseAbs().maxCoeff() > max_mag_uT))
-      throw std::invalid_argument(fmt::format(
-          "physically impossible value in {} (limits: |accel| {:.6g} m/s^2, |gyro| {:.6g} rad/s, "
-          "|mag| {:.6g} uT, twice the sensors' largest full scale)",
-          sample_name(k, s), max_accel_mps2, max_gyro_rads, max_mag_uT));
+    if (const auto why = calib::impossible_sample(s, marg))
+      throw std::invalid_argument(*why + " " + sample_name(k, s));
   }
   // Alignment: the only place axes are remapped (docs/conventions.md).
   const Eigen::Matrix3d& f_from_mpu = params.alignment.f_from_mpu;
