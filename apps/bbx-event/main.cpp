@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
 
     bbx::parse::ParseOptions options;
     options.source_name = input_path;
+    options.input_sha256 = in.sha256;  // hashed once, on read
     const bbx::parse::ParseResult dump = bbx::parse::parse_dump(in.bytes, options);
     if (!dump.is_dump) throw bbx::io::Failure(ExitCode::invalid, input_path + ": not a dump");
     const bbx::calib::Calibration calib = calib_in ? bbx::calib::read_calibration_input(*calib_in) : bbx::calib::Calibration{};

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
 
     bbx::parse::ParseOptions options;
     options.source_name = dump_path;
+    options.input_sha256 = in.sha256;  // hashed once, on read
     const bbx::parse::ParseResult dump = bbx::parse::parse_dump(in.bytes, options);
     if (!dump.is_dump || dump.imu.samples.size() < 2)
       throw Failure(ExitCode::invalid, dump_path + ": not a dump or fewer than 2 IMU samples");

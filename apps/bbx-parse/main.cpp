@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
     outs.claim_in_dir(out_dir, names);
     bbx::parse::ParseOptions options;
     options.source_name = input;
+    options.input_sha256 = in.sha256;  // hashed once, on read
     const bbx::parse::ParseResult result = bbx::parse::parse_dump(in.bytes, options);
     print_summary(result);
     outs.create_dir(out_dir);

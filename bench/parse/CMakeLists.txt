@@ -1,5 +1,5 @@
-add_executable(bbx_parse_bench parse_bench.cpp)
-target_link_libraries(bbx_parse_bench PRIVATE bbx::parse benchmark::benchmark)
+add_executable(bbx_parse_bench parse_bench.cpp imu_csv_bench.cpp)
+target_link_libraries(bbx_parse_bench PRIVATE bbx::parse benchmark::benchmark fmt::fmt)
 bbx_target_warnings(bbx_parse_bench)
 add_executable(bbx_parse_make_input make_parse_input.cpp)
 target_link_libraries(bbx_parse_make_input PRIVATE bbx::parse)

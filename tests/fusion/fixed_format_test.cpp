@@ -1,6 +1,7 @@
 // append_fixed against its oracle, fmt's "{:.Nf}" (exact decimal conversion), on edge cases and
 // a million seeded random values over the ranges the orientation CSV prints.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -17,15 +18,24 @@ std::string fixed(double v, int decimals) {
   return fmt::to_string(b);
 }
 
+// Two references: fmt (the bytes bbx-fuse wrote before the formatter) and C printf.
 void expect_like_fmt(double v, int decimals) {
-  ASSERT_EQ(fixed(v, decimals), fmt::format("{:.{}f}", v, decimals)) << fmt::format("{:a}", v);
+  const std::string got = fixed(v, decimals);
+  ASSERT_EQ(got, fmt::format("{:.{}f}", v, decimals)) << fmt::format("{:a}", v);
+  if (std::isfinite(v) && std::abs(v) < 1e30) {
+    char buf[64];
+    const int n = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    ASSERT_EQ(got, std::string(buf, static_cast<std::size_t>(n))) << fmt::format("{:a}", v);
+  }
 }
 
 TEST(FixedFormat, EdgeCases) {
   const double edge[] = {0.0, -0.0, 1.0, -1.0, 0.5, 0.125, 0.375, 2.5, 1e-300, -1e-300,
                          5e-324, 0.9999999999999999, 1.0000000000000002, 179.9999999995,
                          -179.9999999995, 0.0000005, 0.0000015, 0.0000025, 123456.5, 1e16, 9.9e16,
-                         1e17, 1e20, std::numeric_limits<double>::infinity(),
+                         1e17, 1e20, 2.5e-7, -2.5e-7, 0.0000004999999, -0.0000005,
+                         0.1234565, 0.12345650000000001, 1e-15, 5e-16, 1.5e-15, 2.5e-15,
+                         std::numeric_limits<double>::infinity(),
                          -std::numeric_limits<double>::infinity(), std::nan("")};
   for (const double v : edge)
     for (int d = 0; d <= 15; ++d) expect_like_fmt(v, d);

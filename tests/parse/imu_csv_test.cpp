@@ -4,11 +4,14 @@
 #include <bbx/parse/imu_csv.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iterator>
 #include <limits>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -22,27 +25,75 @@ namespace {
 std::string g9(double v) { return fmt::format("{:.9g}", v); }
 std::string f6(double v) { return fmt::format("{:.6f}", v); }
 
-TEST(NumberText, G9CacheEqualsFmtForEveryRawCountAndScale) {
-  // Datasheet-like factors plus arbitrary ones; each raw count seen twice (miss, then hit) and
-  // once with another value for the same count (a calibrated sample).
-  for (const double k : {9.80665 / 16384, 9.80665 / 4096, 0.0174532925199 / 16.4, 0.15 * 1.19921875,
-                         1.0, 1e-300, 3.3e7}) {
-    detail::G9Cache cache;
-    for (int pass = 0; pass < 3; ++pass) {
-      for (int raw = -32768; raw <= 32767; raw += pass == 2 ? 7 : 1) {
-        const double v = pass == 2 ? raw * k * 1.0001 : raw * k;
-        std::string got;
-        cache.put(got, static_cast<std::int16_t>(raw), v);
-        ASSERT_EQ(got, g9(v)) << "k " << k << " raw " << raw;
-      }
+std::string put(char* (*f)(char*, double), double v) {
+  char buf[detail::max_fixed6_chars + 1];
+  return std::string(buf, f(buf, v));
+}
+
+std::string c_g9(double v) {
+  char buf[64];
+  const int n = std::snprintf(buf, sizeof buf, "%.9g", v);
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+// Both references: fmt (today's bytes) and C printf (an independent implementation).
+void expect_g9(double v) {
+  const std::string got = put(detail::put_g9, v);
+  ASSERT_EQ(got, g9(v)) << fmt::format("{:a}", v);
+  if (std::isfinite(v)) {
+    ASSERT_EQ(got, c_g9(v)) << fmt::format("{:a}", v);
+  }
+}
+
+TEST(NumberText, G9EqualsFmtAndPrintfOnEveryRawCountAndScale) {
+  // Datasheet-like factors plus arbitrary ones, and calibrated-looking values (not a multiple).
+  for (const double k : {9.80665 / 16384, 9.80665 / 2048, 0.0174532925199 / 16.4,
+                         0.0174532925199 / 131.0, 0.15 * 1.19921875, 0.6 * 0.5, 1.0, 1e-300,
+                         3.3e7}) {
+    for (int raw = -32768; raw <= 32767; ++raw) {
+      expect_g9(raw * k);
+      expect_g9(raw * k * 1.0001 + 1e-3);
     }
   }
-  detail::G9Cache cache;
-  for (const double v : {std::numeric_limits<double>::quiet_NaN(), -0.0,
-                         std::numeric_limits<double>::infinity(), -1.2345678912345e-305}) {
-    std::string got;
-    cache.put(got, 0, v);
-    EXPECT_EQ(got, g9(v));
+}
+
+TEST(NumberText, G9EdgeCases) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> values{0.0, -0.0, inf, -inf, std::numeric_limits<double>::quiet_NaN(),
+                             5e-324, -2.2250738585072014e-308, 1.7976931348623157e308,
+                             1e-11, 9.9999999999e-12, 1e-5, 9.99999999e-5, 9.999999995e-5,
+                             0.0001, 0.00009999999995, 999999999.0, 999999999.5, 999999998.5,
+                             1e9, 123456788.5, 123456789.5, 12345678.25, 12345678.75, 0.5, 0.125,
+                             9.9999999949999, 9.999999995, 99999999.95, 0.1, 1.0 / 3.0};
+  // Exact binary ties at the ninth digit (10 significant digits ending in 5): n + 0.5 for 9-digit
+  // n, m + 0.25 and m + 0.75 for 8-digit m; and other short binary fractions.
+  for (std::int64_t n = 0; n < 2000; ++n) {
+    values.push_back(static_cast<double>(100000000 + n) + 0.5);
+    values.push_back(static_cast<double>(10000000 + n) + 0.25);
+    values.push_back(static_cast<double>(10000000 + n) + 0.75);
+    values.push_back(static_cast<double>(100000000 + n) / 1024.0);
+  }
+  // Every power of ten and its neighbours, both signs.
+  for (int p = -15; p <= 12; ++p) {
+    const double t = std::pow(10.0, p);
+    for (const double v : {t, std::nextafter(t, 0.0), std::nextafter(t, inf), t * (1 - 5e-10),
+                           t * (1 + 5e-10), t * 9.9999999949, t * 9.999999995}) {
+      values.push_back(v);
+      values.push_back(-v);
+    }
+  }
+  for (const double v : values) expect_g9(v);
+}
+
+TEST(NumberText, G9RandomBitPatternsAndMagnitudes) {
+  std::mt19937_64 rng(2026);
+  for (int i = 0; i < 300000; ++i) {
+    const std::uint64_t bits = rng();
+    double v = 0.0;
+    std::memcpy(&v, &bits, sizeof v);
+    expect_g9(v);  // every exponent: the fast path and every fallback
+    expect_g9(std::ldexp(static_cast<double>(rng() >> 11), -static_cast<int>(rng() % 100)) *
+              (rng() % 2 ? 1 : -1));  // 1e-14 .. 1e16, mostly on the fast path
   }
 }
 
@@ -50,7 +101,7 @@ TEST(NumberText, Fixed6EqualsFmt) {
   std::mt19937_64 rng(11);
   std::vector<double> values{0.0, -0.0, 1e-7, -1e-7, 0.0000005, 0.0000015, 1e9, -1e9, 999999999.999999,
                              std::numeric_limits<double>::quiet_NaN(),
-                             std::numeric_limits<double>::infinity()};
+                             std::numeric_limits<double>::infinity(), -1.7976931348623157e308};
   for (std::int64_t n = -300000; n <= 300000; n += 7) {
     for (const std::int64_t period : {1000, 10000, 2500}) {
       values.push_back(static_cast<double>(n) * static_cast<double>(period) / 1e6);
@@ -60,11 +111,7 @@ TEST(NumberText, Fixed6EqualsFmt) {
     values.push_back(std::ldexp(static_cast<double>(rng() >> 11), -static_cast<int>(rng() % 80)) *
                      (rng() % 2 ? 1 : -1));
   }
-  for (const double v : values) {
-    std::string got;
-    detail::put_fixed6(got, v);
-    ASSERT_EQ(got, f6(v)) << v;
-  }
+  for (const double v : values) ASSERT_EQ(put(detail::put_fixed6, v), f6(v)) << v;
 }
 
 // Plain reference writer of one imu.csv row.

@@ -13,6 +13,7 @@ SampleInput load_samples(const io::Input& in, const CsvInputParams& csv) {
   if (in.kind == io::FileKind::dump) {
     parse::ParseOptions opt;
     opt.source_name = in.name;
+    opt.input_sha256 = in.sha256;  // hashed once, on read
     parse::ParseResult r = parse::parse_dump(in.bytes, opt);
     if (!r.is_dump) throw io::Failure(io::ExitCode::invalid, in.name + ": not a bbx dump");
     s.is_dump = true;

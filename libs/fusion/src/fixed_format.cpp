@@ -1,8 +1,10 @@
 #include <bbx/fusion/fixed_format.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace bbx::fusion {
 namespace {
@@ -26,31 +28,58 @@ constexpr std::array<std::uint64_t, 16> pow10{1ULL,
                                               100000000000000ULL,
                                               1000000000000000ULL};
 
-void append_digits(fmt::memory_buffer& out, std::uint64_t v, int min_digits) {
-  std::array<char, 24> tmp{};
-  int n = 0;
-  do {
-    tmp[static_cast<std::size_t>(n++)] = static_cast<char>('0' + v % 10);
-    v /= 10;
-  } while (v != 0);
-  while (n < min_digits) tmp[static_cast<std::size_t>(n++)] = '0';
-  while (n > 0) out.push_back(tmp[static_cast<std::size_t>(--n)]);
+// 1e17 / 10^decimals: from there on the digits do not fit the 64-bit quotient (fmt prints them).
+constexpr std::array<double, 16> limit = [] {
+  std::array<double, 16> t{};
+  for (std::size_t d = 0; d < t.size(); ++d) t[d] = 1e17 / static_cast<double>(pow10[d]);
+  return t;
+}();
+
+constexpr std::array<char, 200> digit_pairs = [] {
+  std::array<char, 200> t{};
+  for (std::size_t i = 0; i < 100; ++i) {
+    t[2 * i] = static_cast<char>('0' + i / 10);
+    t[2 * i + 1] = static_cast<char>('0' + i % 10);
+  }
+  return t;
+}();
+
+// Writes the decimal digits of v, at least min_digits (zero padded), ending just before `end`;
+// returns the first digit. Two digits per step (the divisions are by constants: multiplies).
+char* digits_before(char* end, std::uint64_t v, int min_digits) {
+  char* p = end;
+  while (v >= 100) {
+    p -= 2;
+    std::memcpy(p, &digit_pairs[2 * static_cast<std::size_t>(v % 100)], 2);
+    v /= 100;
+  }
+  if (v >= 10) {
+    p -= 2;
+    std::memcpy(p, &digit_pairs[2 * static_cast<std::size_t>(v)], 2);
+  } else {
+    *--p = static_cast<char>('0' + v);
+  }
+  while (end - p < min_digits) *--p = '0';
+  return p;
 }
 
 }  // namespace
 
 void append_fixed(fmt::memory_buffer& out, double value, int decimals) {
   if (decimals < 0 || decimals > 15 || !std::isfinite(value) ||
-      std::abs(value) >= 1e17 / static_cast<double>(pow10[static_cast<std::size_t>(decimals)])) {
+      std::abs(value) >= limit[static_cast<std::size_t>(decimals)]) {
     fmt::format_to(fmt::appender(out), "{:.{}f}", value, decimals);
     return;
   }
   const auto scale = pow10[static_cast<std::size_t>(decimals)];
-  // |value| = m * 2^e exactly, m < 2^53; then value * 10^p = m * 10^p * 2^e, m * 10^p < 2^103.
-  int exp = 0;
-  const double fraction = std::frexp(std::abs(value), &exp);  // in [0.5, 1)
-  const auto m = static_cast<std::uint64_t>(std::ldexp(fraction, 53));
-  const int e = exp - 53;
+  // |value| = m * 2^e exactly, m < 2^53 (from the bits: subnormals and zero included); then
+  // value * 10^p = m * 10^p * 2^e, m * 10^p < 2^103.
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof value);
+  const auto biased = static_cast<int>((bits >> 52) & 0x7ff);
+  const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
+  const std::uint64_t m = biased == 0 ? fraction : fraction | (std::uint64_t{1} << 52);
+  const int e = (biased == 0 ? 1 : biased) - 1075;
   const u128 n = static_cast<u128>(m) * scale;
   std::uint64_t q = 0;
   if (e >= 0) {
@@ -63,12 +92,20 @@ void append_fixed(fmt::memory_buffer& out, double value, int decimals) {
     q = static_cast<std::uint64_t>(n >> s);
     if (rem > half || (rem == half && (q & 1U) != 0)) ++q;  // round half to even
   }  // else n < 2^103 <= half an output unit: rounds to 0
-  if (std::signbit(value)) out.push_back('-');
-  append_digits(out, q / scale, 1);
+  // q = integer part * scale + fraction: its digits, at least decimals + 1, split by the point.
+  std::array<char, 24> text{};
+  char* const end = text.data() + text.size();
+  char* p = digits_before(end, q, decimals + 1);
+  const std::ptrdiff_t integer_digits = end - p - decimals;
+  std::array<char, 26> line{};
+  char* w = line.data();
+  if (std::signbit(value)) *w++ = '-';
+  w = std::copy(p, p + integer_digits, w);
   if (decimals > 0) {
-    out.push_back('.');
-    append_digits(out, q % scale, decimals);
+    *w++ = '.';
+    w = std::copy(p + integer_digits, end, w);
   }
+  out.append(line.data(), w);
 }
 
 }  // namespace bbx::fusion

@@ -77,6 +77,7 @@ Samples read_samples(const io::Input& input, bool is_dump, bool marg, std::vecto
   if (is_dump) {
     parse::ParseOptions popt;
     popt.source_name = input.name;
+    popt.input_sha256 = input.sha256;  // hashed once, on read
     s.dump = parse::parse_dump(input.bytes, popt);
     const auto& d = *s.dump;
     if (!d.is_dump) throw Failure(ExitCode::invalid, input.name + ": not a bbx dump");

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <bbx/parse/huge_pages.hpp>
 #include <bbx/parse/sha256.hpp>
 
 namespace bbx::io {
@@ -47,8 +48,13 @@ class Fd {
 std::string read_all(int fd, const std::string& name, std::uint64_t expected,
                      std::uint64_t max_bytes) {
   std::string bytes;
-  if (expected > 0) bytes.reserve(static_cast<std::size_t>(expected));
   constexpr std::size_t chunk = 1 << 16;
+  if (expected > 0) {
+    // Room for the whole file plus the chunk of the read that finds the end, so the buffer is
+    // never regrown (a regrowth copies it and holds it twice).
+    bytes.reserve(static_cast<std::size_t>(expected) + chunk);
+    parse::advise_huge_pages(bytes.data(), bytes.capacity());  // a hint (huge_pages.hpp)
+  }
   std::size_t used = 0;
   for (;;) {
     if (bytes.size() < used + chunk) bytes.resize(used + chunk);

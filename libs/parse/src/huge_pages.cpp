@@ -1,4 +1,4 @@
-#include "huge_pages.hpp"
+#include <bbx/parse/huge_pages.hpp>
 
 #include <cstdint>
 
@@ -6,7 +6,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace bbx::parse::detail {
+namespace bbx::parse {
 
 void advise_huge_pages(void* data, std::size_t bytes) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -22,4 +22,4 @@ void advise_huge_pages(void* data, std::size_t bytes) noexcept {
 #endif
 }
 
-}  // namespace bbx::parse::detail
+}  // namespace bbx::parse

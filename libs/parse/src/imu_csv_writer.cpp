@@ -1,7 +1,8 @@
 // The imu.csv writer (docs/bbx-parse.md "imu.csv"): streamed in blocks, numbers through the
-// exact fast paths of number_text.hpp.
+// exact formatters of number_text.hpp (the same text as fmt's {:.9g} / {:.6f}).
 #include <bbx/parse/imu_csv.hpp>
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -15,65 +16,67 @@ ImuCsvColumns ImuCsvColumns::all() {
 
 void write_imu_csv(std::ostream& out, std::span<const imu::ImuSample> samples,
                    const ImuCsvColumns& c) {
-  std::string buf;
+  // Rows are formatted into one block and written when it is full: one write per MiB.
   constexpr std::size_t block = std::size_t{1} << 20;
-  buf.reserve(block + 1024);
+  constexpr std::size_t max_row = detail::max_fixed6_chars + 9 * detail::max_g9_chars +
+                                  13 * detail::max_int_chars + 24;
+  std::string buf(block + max_row, '\0');
+  char* const begin = buf.data();
+  char* p = begin;
   // Header: the selected columns in imu_csv_columns order.
   const std::array<bool, imu_csv_columns.size()> on{
       c.index,     c.t_s,       c.accel_si,  c.accel_si,  c.accel_si,  c.gyro_si,
       c.gyro_si,   c.gyro_si,   c.mag_si,    c.mag_si,    c.mag_si,    c.accel_raw,
       c.accel_raw, c.accel_raw, c.gyro_raw,  c.gyro_raw,  c.gyro_raw,  c.mag_raw,
       c.mag_raw,   c.mag_raw,   c.flags,     c.sram_address, c.line};
-  bool first = true;
   for (std::size_t i = 0; i < on.size(); ++i) {
     if (!on[i]) continue;
-    if (!first) buf.push_back(',');
-    first = false;
-    buf.append(imu_csv_columns[i]);
+    if (p != begin) *p++ = ',';
+    p = std::copy(imu_csv_columns[i].begin(), imu_csv_columns[i].end(), p);
   }
-  buf.push_back('\n');
-  std::array<detail::G9Cache, 9> cache;
-  bool lead = true;
-  const auto sep = [&] {
-    if (!lead) buf.push_back(',');
-    lead = false;
-  };
-  const auto put_int = [&](auto v) {
-    sep();
-    detail::put_int(buf, v);
-  };
+  *p++ = '\n';  // the header (under 300 bytes) fits the block's slack
+  const std::array<bool, 3> si_on{c.accel_si, c.gyro_si, c.mag_si};
+  const std::array<bool, 3> raw_on{c.accel_raw, c.gyro_raw, c.mag_raw};
   for (const imu::ImuSample& s : samples) {
-    lead = true;
-    if (c.index) put_int(s.index);
+    char* const row = p;
+    const auto sep = [&] {
+      if (p != row) *p++ = ',';
+    };
+    if (c.index) p = detail::put_int(p, s.index);
     if (c.t_s) {
       sep();
-      detail::put_fixed6(buf, s.t_s);
+      p = detail::put_fixed6(p, s.t_s);
     }
-    const std::array<std::pair<const Eigen::Vector3d*, const imu::RawTriple*>, 3> si{
-        {{&s.accel_mps2, &s.accel_raw}, {&s.gyro_rads, &s.gyro_raw}, {&s.mag_uT, &s.mag_raw}}};
-    const std::array<bool, 3> si_on{c.accel_si, c.gyro_si, c.mag_si};
+    const std::array<const Eigen::Vector3d*, 3> si{&s.accel_mps2, &s.gyro_rads, &s.mag_uT};
     for (std::size_t g = 0; g < 3; ++g) {
       if (!si_on[g]) continue;
-      for (std::size_t a = 0; a < 3; ++a) {
+      for (Eigen::Index a = 0; a < 3; ++a) {
         sep();
-        cache[3 * g + a].put(buf, si[g].second->xyz[a], (*si[g].first)[static_cast<Eigen::Index>(a)]);
+        p = detail::put_g9(p, (*si[g])[a]);
       }
     }
-    const std::array<bool, 3> raw_on{c.accel_raw, c.gyro_raw, c.mag_raw};
+    const std::array<const imu::RawTriple*, 3> raw{&s.accel_raw, &s.gyro_raw, &s.mag_raw};
     for (std::size_t g = 0; g < 3; ++g) {
       if (!raw_on[g]) continue;
-      for (const std::int16_t v : si[g].second->xyz) put_int(v);
+      for (const std::int16_t v : raw[g]->xyz) {
+        sep();
+        p = detail::put_int(p, v);
+      }
     }
-    if (c.flags) put_int(s.flags);
-    if (c.sram_address) put_int(s.sram_address);
-    if (c.line) put_int(s.line);
-    buf.push_back('\n');
-    if (buf.size() >= block) {
-      out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-      buf.clear();
+    for (const auto& [wanted, v] : {std::pair{c.flags, std::uint64_t{s.flags}},
+                                    std::pair{c.sram_address, std::uint64_t{s.sram_address}},
+                                    std::pair{c.line, std::uint64_t{s.line}}}) {
+      if (!wanted) continue;
+      sep();
+      p = detail::put_int(p, v);
+    }
+    *p++ = '\n';
+    if (static_cast<std::size_t>(p - begin) >= block) {
+      out.write(begin, p - begin);
+      p = begin;
     }
   }
-  out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+  out.write(begin, p - begin);
 }
 
 void write_imu_csv(std::ostream& out, const ParseResult& r) {

@@ -1,89 +1,174 @@
 #pragma once
-// Internal seam for the imu.csv writer's speed trick: number text identical to fmt's `{:.9g}` and
-// `{:.6f}` (the plain formatters, the reference), produced without formatting every value.
-// - G9Cache: per column, the `{:.9g}` text of the last double seen for each int16 raw count.
-//   Decoded SI values are a function of the raw count, so after the first rows nearly every value
-//   is a cache hit (one compare + copy); a value that differs from the cached one (other scale,
-//   calibrated data) is formatted by fmt and cached. Exact by construction.
+// Internal seam for the output writers' number text: exactly the text of fmt's `{:.9g}` and
+// `{:.6f}` (the plain formatters below, the reference the tests compare against), computed with
+// integer arithmetic instead of fmt's general algorithm.
+// - put_g9: |v| = m * 2^e exactly; the 9 significant digits are m * 10^k / 2^-e rounded half to
+//   even on the exact 128-bit remainder (no floating-point step, so no double rounding). Fast
+//   path for 1e-11 <= |v| < 1e9 (every SI value of a dump); anything else goes to fmt.
 // - put_fixed6: t_s = n * 1e-6 for an integer n (the time base is whole microseconds); printed
 //   from n when the double is exactly the one nearest n / 1e6, else by fmt.
-// Measured gain: bench/README.md. Tests: tests/parse/imu_csv_test.cpp (against fmt).
+// Writers format into a char buffer (`char* put_x(char* p, ...)` returns the new end) with room
+// for the longest text of the call (max_g9_chars, max_fixed6_chars, max_int_chars).
+// Measured gain: bench/README.md. Tests: tests/parse/imu_csv_test.cpp.
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <iterator>
-#include <memory>
-#include <string>
 
 #include <fmt/format.h>
 
 namespace bbx::parse::detail {
 
-inline void put_g9_plain(std::string& out, double v) {
-  fmt::format_to(std::back_inserter(out), "{:.9g}", v);
-}
-inline void put_fixed6_plain(std::string& out, double v) {
-  fmt::format_to(std::back_inserter(out), "{:.6f}", v);
-}
+inline constexpr std::size_t max_g9_chars = 16;      ///< "-1.23456789e-308"
+inline constexpr std::size_t max_fixed6_chars = 317; ///< '-', 309 integer digits, '.', 6 decimals
+inline constexpr std::size_t max_int_chars = 20;     ///< 64-bit integers
 
-class G9Cache {
- public:
-  void put(std::string& out, std::int16_t raw, double v) {
-    if (!slots_) slots_ = std::make_unique<Slot[]>(65536);
-    Slot& s = slots_[static_cast<std::uint16_t>(raw)];
-    if (s.len == 0 || std::memcmp(&s.value, &v, sizeof v) != 0) {
-      const auto r = fmt::format_to_n(s.text, sizeof s.text, "{:.9g}", v);
-      if (r.size > sizeof s.text) {  // cannot happen for {:.9g}; stay exact regardless
-        s.len = 0;
-        put_g9_plain(out, v);
-        return;
-      }
-      s.value = v;
-      s.len = static_cast<std::uint8_t>(r.size);
-    }
-    out.append(s.text, s.len);
+inline char* put_g9_plain(char* p, double v) { return fmt::format_to(p, "{:.9g}", v); }
+inline char* put_fixed6_plain(char* p, double v) { return fmt::format_to(p, "{:.6f}", v); }
+
+namespace g9 {
+
+__extension__ typedef unsigned __int128 u128;  // GCC/Clang extension: exact 128-bit products
+
+inline constexpr std::array<std::uint64_t, 20> pow10 = [] {
+  std::array<std::uint64_t, 20> t{};
+  std::uint64_t x = 1;
+  for (auto& e : t) {
+    e = x;
+    x *= 10;
   }
+  return t;
+}();
 
- private:
-  struct Slot {
-    double value = 0.0;
-    char text[23] = {};
-    std::uint8_t len = 0;  ///< 0 = empty
-  };
-  std::unique_ptr<Slot[]> slots_;
+inline constexpr std::array<char, 200> digit_pairs = [] {
+  std::array<char, 200> t{};
+  for (std::size_t i = 0; i < 100; ++i) {
+    t[2 * i] = static_cast<char>('0' + i / 10);
+    t[2 * i + 1] = static_cast<char>('0' + i % 10);
+  }
+  return t;
+}();
+
+/// The 8 decimal digits of n < 10^8, zero padded.
+inline void eight_digits(char* out, std::uint32_t n) {
+  const std::uint32_t hi = n / 10000, lo = n % 10000;
+  const std::uint32_t parts[4] = {hi / 100, hi % 100, lo / 100, lo % 100};
+  for (std::size_t i = 0; i < 4; ++i) std::memcpy(out + 2 * i, &digit_pairs[2 * parts[i]], 2);
+}
+
+/// floor(m * 10^k / 2^s) and whether the exact quotient's discarded part rounds it up (half to
+/// even). Needs m < 2^53, k <= 19, 1 <= s <= 127.
+struct Scaled {
+  std::uint64_t q;
+  bool up;
 };
+inline Scaled scale(std::uint64_t m, int k, int s) {
+  const u128 n = static_cast<u128>(m) * pow10[static_cast<std::size_t>(k)];
+  const u128 one = 1;
+  const u128 rem = n & ((one << s) - 1);
+  const u128 half = one << (s - 1);
+  const u128 q = n >> s;
+  if (q >> 64 != 0) return {~std::uint64_t{0}, false};  // cannot be 9 digits: caller re-scales
+  const auto q64 = static_cast<std::uint64_t>(q);
+  return {q64, rem > half || (rem == half && (q64 & 1U) != 0)};
+}
 
-inline void put_fixed6(std::string& out, double v) {
+}  // namespace g9
+
+/// fmt `{:.9g}` of v, exactly (C printf `%.9g`: style f for decimal exponents -4 .. 8, else e;
+/// trailing zeros and a bare decimal point removed).
+inline char* put_g9(char* p, double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof v);
+  const bool negative = (bits >> 63) != 0;
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased == 0 && (bits << 1) == 0) {  // +-0: "0" / "-0"
+    if (negative) *p++ = '-';
+    *p++ = '0';
+    return p;
+  }
+  if (biased == 0 || biased == 0x7ff) return put_g9_plain(p, v);  // subnormal, inf, nan
+  const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
+  const int e = biased - 1075;  // |v| = m * 2^e, 2^52 <= m < 2^53
+  // Decimal exponent x = floor(log10 |v|): |v| is in [2^(e+52), 2^(e+53)), so x is the estimate
+  // floor((e + 52) log10 2) or one more (78913 / 2^18 is log10 2 to 6 digits; exact for
+  // |e + 52| < 1650).
+  int x = ((e + 52) * 78913) >> 18;
+  if (x < -11 || x > 8) return put_g9_plain(p, v);
+  g9::Scaled d = g9::scale(m, 8 - x, -e);  // e < 0 here: |v| < 1e9 < 2^52
+  if (d.q >= 1000000000u) {                // the estimate was one low
+    if (x == 8) return put_g9_plain(p, v);
+    ++x;
+    d = g9::scale(m, 8 - x, -e);
+  } else if (d.q < 100000000u) {  // one high (not expected; kept exact regardless)
+    if (x == -11) return put_g9_plain(p, v);
+    --x;
+    d = g9::scale(m, 8 - x, -e);
+  }
+  if (d.q < 100000000u || d.q >= 1000000000u) return put_g9_plain(p, v);
+  auto n = static_cast<std::uint32_t>(d.q + (d.up ? 1U : 0U));  // 9 digits, or 10^9 after rounding
+  if (n == 1000000000u) {  // rounded up to the next power of ten
+    if (x == 8) return put_g9_plain(p, v);  // 1e+09: style e with a positive exponent
+    n = 100000000u;
+    ++x;
+  }
+  char digits[9];
+  digits[0] = static_cast<char>('0' + n / 100000000u);
+  g9::eight_digits(digits + 1, n % 100000000u);
+  int last = 8;  // index of the last digit kept (trailing zeros dropped)
+  while (last > 0 && digits[last] == '0') --last;
+  if (negative) *p++ = '-';
+  if (x >= 0 && x <= 8) {  // style f, x + 1 integer digits
+    std::memcpy(p, digits, static_cast<std::size_t>(x) + 1);
+    p += x + 1;
+    if (last > x) {
+      *p++ = '.';
+      std::memcpy(p, digits + x + 1, static_cast<std::size_t>(last - x));
+      p += last - x;
+    }
+    return p;
+  }
+  if (x >= -4) {  // style f, 0.000ddd
+    std::memcpy(p, "0.000", static_cast<std::size_t>(1 - x));
+    p += 1 - x;
+    std::memcpy(p, digits, static_cast<std::size_t>(last) + 1);
+    return p + last + 1;
+  }
+  *p++ = digits[0];  // style e, d.dddde-XX
+  if (last > 0) {
+    *p++ = '.';
+    std::memcpy(p, digits + 1, static_cast<std::size_t>(last));
+    p += last;
+  }
+  std::memcpy(p, "e-", 2);
+  std::memcpy(p + 2, &g9::digit_pairs[2 * static_cast<std::size_t>(-x)], 2);
+  return p + 4;
+}
+
+inline char* put_fixed6(char* p, double v) {
   if (std::isfinite(v) && std::fabs(v) < 1e9 && !(v == 0.0 && std::signbit(v))) {
     const auto n = static_cast<std::int64_t>(std::llround(v * 1e6));
     if (static_cast<double>(n) / 1e6 == v) {
       // v is the double nearest n / 1e6, and |v - n/1e6| < 0.5e-6: {:.6f} prints n / 1e6.
       const std::uint64_t a = n < 0 ? static_cast<std::uint64_t>(-n) : static_cast<std::uint64_t>(n);
-      if (n < 0) out.push_back('-');
-      char buf[24];
-      const auto r = std::to_chars(buf, buf + sizeof buf, a / 1000000u);
-      out.append(buf, r.ptr);
-      out.push_back('.');
+      if (n < 0) *p++ = '-';
+      p = std::to_chars(p, p + max_int_chars, a / 1000000u).ptr;
+      *p++ = '.';
       std::uint64_t frac = a % 1000000u;
-      char f[6];
       for (int i = 5; i >= 0; --i) {
-        f[i] = static_cast<char>('0' + frac % 10u);
+        p[i] = static_cast<char>('0' + frac % 10u);
         frac /= 10u;
       }
-      out.append(f, 6);
-      return;
+      return p + 6;
     }
   }
-  put_fixed6_plain(out, v);
+  return put_fixed6_plain(p, v);
 }
 
 template <class Int>
-inline void put_int(std::string& out, Int v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+inline char* put_int(char* p, Int v) {
+  return std::to_chars(p, p + max_int_chars, v).ptr;
 }
 
 }  // namespace bbx::parse::detail

@@ -3,6 +3,7 @@
 // bytes, checksum) and handed to their section's decoder (section_decoders.hpp); after the input,
 // the section logs are finished (section_logs.hpp). Never throws on content.
 #include <bbx/parse/dump.hpp>
+#include <bbx/parse/huge_pages.hpp>
 #include <bbx/parse/sha256.hpp>
 
 #include <algorithm>
@@ -15,7 +16,6 @@
 
 #include "decimal.hpp"
 #include "framing.hpp"
-#include "huge_pages.hpp"
 #include "lex.hpp"
 #include "parse_state.hpp"
 #include "section_decoders.hpp"
@@ -226,7 +226,7 @@ class Parser {
     if (s == SectionId::m) {
       // A sample line is at least ~24 bytes; most are ~60: reserve once for the common case.
       imu_.reserve((in_.size() - std::min(in_.size(), line_offset_)) / 48);
-      detail::advise_huge_pages(imu_.data(), imu_.capacity() * sizeof(imu::ImuSample));
+      advise_huge_pages(imu_.data(), imu_.capacity() * sizeof(imu::ImuSample));
     }
     seen_[sidx(s)] = true;
     seen_line_[sidx(s)] = no;
@@ -384,7 +384,7 @@ ParseResult parse_dump(std::string_view bytes, const ParseOptions& options) {
   ParseResult r;
   r.source_name = options.source_name;
   r.input_bytes = bytes.size();
-  r.input_sha256 = sha256_hex(bytes);
+  r.input_sha256 = options.input_sha256.empty() ? sha256_hex(bytes) : options.input_sha256;
   Parser(bytes, r).run();
   return r;
 }

@@ -65,6 +65,10 @@ struct ParseResult {
 
 struct ParseOptions {
   std::string source_name = "-";       ///< name to report in diagnostics
+  /// SHA-256 (lower-case hex) of exactly the bytes passed to parse_dump, when the caller already
+  /// has it (bbx::io::Input::sha256 is computed on read); empty: parse_dump computes it. Saves
+  /// hashing the input twice (~4 % of a bbx-parse run).
+  std::string input_sha256;
 };
 
 /// Parse a dump held in memory. Never throws on bad content: bad content becomes diagnostics.

@@ -1,0 +1,13 @@
+#pragma once
+// One speed trick behind one seam: ask the kernel for transparent huge pages for a large buffer
+// that is filled once (the m sample vector, the input bytes, an imu.csv's samples). A hint only
+// (madvise(MADV_HUGEPAGE) on the 2 MiB-aligned interior of buffers of 8 MiB or more); no result
+// depends on it. On this project's VM every 4 KiB page fault is a costly exit to the hypervisor;
+// measured gain: bench/README.md.
+#include <cstddef>
+
+namespace bbx::parse {
+
+void advise_huge_pages(void* data, std::size_t bytes) noexcept;
+
+}  // namespace bbx::parse
