@@ -3,6 +3,7 @@
 #include <bbx/parse/dump.hpp>
 #include <bbx/parse/imu_csv.hpp>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -94,6 +95,28 @@ TEST(NumberText, G9RandomBitPatternsAndMagnitudes) {
     expect_g9(v);  // every exponent: the fast path and every fallback
     expect_g9(std::ldexp(static_cast<double>(rng() >> 11), -static_cast<int>(rng() % 100)) *
               (rng() % 2 ? 1 : -1));  // 1e-14 .. 1e16, mostly on the fast path
+  }
+}
+
+template <class Int>
+void expect_int(Int v) {
+  char buf[detail::max_int_chars + detail::scratch_chars];
+  char ref[32];
+  ASSERT_EQ(std::string(buf, detail::put_int(buf, v)),
+            std::string(ref, std::to_chars(ref, ref + sizeof ref, v).ptr)) << v;
+}
+
+TEST(NumberText, IntEqualsToChars) {
+  for (int v = -32768; v <= 32767; ++v) expect_int(static_cast<std::int16_t>(v));
+  std::mt19937_64 rng(5);
+  for (const std::uint64_t edge : {0ULL, 1ULL, 9ULL, 10ULL, 99999999ULL, 100000000ULL,
+                                   4294967295ULL, 9007199254740992ULL, ~0ULL}) {
+    expect_int(edge);
+    expect_int(static_cast<std::uint32_t>(edge));
+  }
+  for (int i = 0; i < 100000; ++i) {
+    expect_int(static_cast<std::uint32_t>(rng() >> (rng() % 32)));
+    expect_int(static_cast<std::size_t>(rng() >> (rng() % 64)));
   }
 }
 
