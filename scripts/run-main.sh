@@ -20,5 +20,5 @@ echo "== 2. bbx-calib factory $factory"
 "$bin/bbx-calib/bbx-calib" factory "$factory" -o out/calib.json
 echo "== 3. bbx-fuse --marg $crash"
 "$bin/bbx-fuse/bbx-fuse" "$crash" --marg --init identity --calib out/calib.json -o out/orientation.csv
-echo "== done: out/parse/ (imu.csv gps.csv poweron.json factory.json parse-report.json)," \
+echo "== done: out/parse/ (imu.csv gps.csv poweron.json factory.json health.json events.json parse-report.json)," \
      "out/calib.json, out/orientation.csv, out/orientation.json"

@@ -54,8 +54,8 @@ void print_summary(const bbx::parse::ParseResult& r) {
 int main(int argc, char** argv) {
   CLI::App app{"bbx-parse: verify and decode a black-box serial dump (docs/dump-format.md)"};
   bbx::app::setup(app, "bbx-parse",
-                  "Outputs: imu.csv gps.csv factory.json poweron.json parse-report.json "
-                  "(docs/bbx-parse.md), written all or nothing.");
+                  "Outputs: imu.csv gps.csv factory.json poweron.json health.json events.json "
+                  "parse-report.json (docs/bbx-parse.md), written all or nothing.");
   std::string input;
   std::string out_dir;
   bool strict = false;
@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
     bbx::io::Outputs outs;
     const bbx::io::Input in = bbx::io::read_input(input);
     outs.protect(in);
-    const std::vector<std::string> names{"imu.csv", "gps.csv", "factory.json", "poweron.json",
+    const std::vector<std::string> names{"imu.csv",     "gps.csv",     "factory.json",
+                                         "poweron.json", "health.json", "events.json",
                                          "parse-report.json"};
     outs.claim_in_dir(out_dir, names);
     bbx::parse::ParseOptions options;
@@ -82,7 +83,9 @@ int main(int argc, char** argv) {
     bbx::parse::write_gps_csv(files[1]->stream(), result);
     files[2]->stream() << bbx::parse::factory_json(result);
     files[3]->stream() << bbx::parse::poweron_json(result);
-    files[4]->stream() << bbx::parse::report_json(result, bbx::parse::ReportOptions{strict});
+    files[4]->stream() << bbx::parse::health_json(result);
+    files[5]->stream() << bbx::parse::events_json(result);
+    files[6]->stream() << bbx::parse::report_json(result, bbx::parse::ReportOptions{strict});
     bbx::io::commit_all(files);
     if (!result.is_dump) throw bbx::io::Failure(ExitCode::invalid, input + ": not a dump");
     if (strict && result.error_count() > 0)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# bbx-parse CLI contract (issue 2): five outputs, SHA-256 = sha256sum of the input in the JSON
+# bbx-parse CLI contract (issue 2): seven outputs, SHA-256 = sha256sum of the input in the JSON
 # outputs, CSV headers on line 1, exit codes.
 set -eu
 BIN=$1
@@ -11,10 +11,10 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$BIN" "$DATA/dump-full.txt" -o "$OUT/full" 2>"$OUT/full.stderr" || fail "dump-full exit $?"
 sum=$(sha256sum "$DATA/dump-full.txt" | cut -d' ' -f1)
-for f in imu.csv gps.csv poweron.json factory.json parse-report.json; do
+for f in imu.csv gps.csv poweron.json factory.json health.json events.json parse-report.json; do
   test -s "$OUT/full/$f" || fail "missing $f"
 done
-for f in poweron.json factory.json parse-report.json; do
+for f in poweron.json factory.json health.json events.json parse-report.json; do
   grep -q "$sum" "$OUT/full/$f" || fail "$f lacks input sha256 $sum"
 done
 sed -n 1p "$OUT/full/gps.csv" | grep -q "^index,sram_address,mpu_address," || fail "gps.csv header"

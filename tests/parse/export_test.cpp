@@ -1,6 +1,7 @@
 // Output files of bbx-parse (docs/bbx-parse.md): columns, keys, provenance.
 #include <bbx/parse/dump.hpp>
 #include <bbx/parse/export.hpp>
+#include <bbx/parse/grammar_format2.hpp>
 
 #include <sstream>
 #include <string>
@@ -87,6 +88,58 @@ TEST(Export, SectionJsonFieldsInTableOrderWithMeaning) {
   const auto absent = nlohmann::json::parse(factory_json(small));
   EXPECT_EQ(absent.at("present"), false);
   EXPECT_TRUE(absent.at("fields").at("date").is_null());
+}
+
+// Format 2: sections h and e, checked against the text of the bundled dump.
+TEST(Export, HealthAndEventsOfAFormat2Dump) {
+  const ParseResult r = parse_dump_file(bbx::parse::test::testdata("rig/e2e_short_crash/dump.txt"));
+  ASSERT_EQ(r.format_version, 2);
+  const auto h = nlohmann::ordered_json::parse(health_json(r));
+  EXPECT_EQ(h.at("section"), "h");
+  EXPECT_EQ(h.at("input_sha256"), r.input_sha256);
+  EXPECT_EQ(h.at("present"), true);
+  EXPECT_EQ(h.at("begin_line"), 89);
+  EXPECT_EQ(h.at("end_line"), 108);
+  EXPECT_EQ(h.at("fields").begin().key(), "samples_written");
+  EXPECT_EQ(h.at("fields").at("samples_written").at("value"), 802);
+  EXPECT_EQ(h.at("fields").at("samples_written").at("line"), 90);
+  EXPECT_EQ(h.at("fields").at("mag_not_ready").at("value"), 8);
+  EXPECT_EQ(h.at("fields").at("gps_sentences_bad").at("value"), 1);
+  EXPECT_EQ(h.at("fields").at("sample_service_max_us").at("value"), 3528);
+  EXPECT_EQ(h.at("fields").at("sample_service_max_us").at("unit"), "us");
+  EXPECT_EQ(h.at("fields").at("reset_cause").at("value"), 1);
+  EXPECT_EQ(h.at("fields").size(), health_fields.size());
+  const auto e = nlohmann::ordered_json::parse(events_json(r));
+  EXPECT_EQ(e.at("section"), "e");
+  EXPECT_EQ(e.at("present"), true);
+  EXPECT_EQ(e.at("fields").at("event_counter").at("value"), 1);
+  EXPECT_EQ(e.at("fields").at("table_slots").at("value"), 8);
+  EXPECT_EQ(e.at("fields").at("copy_locked").at("value"), 0);
+  ASSERT_EQ(e.at("records").size(), 1u);
+  const auto& x = e.at("records").at(0);  // "0 1 1 1 344 0 3 802 601 010621 120007.00"
+  EXPECT_EQ(x.at("slot"), 0);
+  EXPECT_EQ(x.at("event_number"), 1);
+  EXPECT_EQ(x.at("trigger_source"), 1);
+  EXPECT_EQ(x.at("lock_reason"), 1);
+  EXPECT_EQ(x.at("locked"), true);
+  EXPECT_DOUBLE_EQ(x.at("delta_v_kmh").get<double>(), 34.4);
+  EXPECT_EQ(x.at("peak_tilt_deg"), 0);
+  EXPECT_EQ(x.at("accel_clipped_samples"), 3);
+  EXPECT_EQ(x.at("samples_written"), 802);
+  EXPECT_EQ(x.at("trigger_sample"), 601);
+  EXPECT_EQ(x.at("date"), "010621");
+  EXPECT_EQ(x.at("utc_time"), "120007.00");
+  EXPECT_EQ(x.at("line"), 114);
+}
+
+TEST(Export, HealthAndEventsAbsentInAFormat1Dump) {
+  const ParseResult r = parse_dump_file(bbx::parse::test::testdata("dump-full.txt"));
+  const auto h = nlohmann::json::parse(health_json(r));
+  EXPECT_EQ(h.at("present"), false);
+  EXPECT_TRUE(h.at("fields").at("samples_written").is_null());
+  const auto e = nlohmann::json::parse(events_json(r));
+  EXPECT_EQ(e.at("present"), false);
+  EXPECT_TRUE(e.at("records").empty());
 }
 
 TEST(Export, DeterministicBytes) {

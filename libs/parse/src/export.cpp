@@ -182,6 +182,34 @@ std::string poweron_json(const ParseResult& r) {
   return section_json(r, r.poweron, "l").dump(2) + "\n";
 }
 
+std::string health_json(const ParseResult& r) {
+  return section_json(r, r.health, "h").dump(2) + "\n";
+}
+
+std::string events_json(const ParseResult& r) {
+  Json j = section_json(r, r.events.header, "e");
+  Json records = Json::array();
+  for (const EventRecord& e : r.events.records) {
+    Json x = Json::object();
+    x["slot"] = e.slot;
+    x["event_number"] = e.number;
+    x["trigger_source"] = e.trigger_source;
+    x["lock_reason"] = e.lock_reason;
+    x["locked"] = e.locked();
+    x["delta_v_kmh"] = e.delta_v_kmh;
+    x["peak_tilt_deg"] = e.peak_tilt_deg;
+    x["accel_clipped_samples"] = e.clipped_samples;
+    x["samples_written"] = e.samples_written;
+    x["trigger_sample"] = e.trigger_sample;
+    x["date"] = e.date;
+    x["utc_time"] = e.utc_time;
+    x["line"] = e.line;
+    records.push_back(std::move(x));
+  }
+  j["records"] = std::move(records);
+  return j.dump(2) + "\n";
+}
+
 std::string report_json(const ParseResult& r, const ReportOptions& options) {
   Json j = header_json(r, nullptr);
   j["input_bytes"] = r.input_bytes;
@@ -248,6 +276,8 @@ void write_outputs(const std::filesystem::path& dir, const ParseResult& r,
   write_file(dir / "gps.csv", [&](std::ostream& o) { write_gps_csv(o, r); });
   write_file(dir / "factory.json", text(factory_json(r)));
   write_file(dir / "poweron.json", text(poweron_json(r)));
+  write_file(dir / "health.json", text(health_json(r)));
+  write_file(dir / "events.json", text(events_json(r)));
   write_file(dir / "parse-report.json", text(report_json(r, options)));
 }
 
