@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
   return bbx::app::run(app, argc, argv, [&] {
     using bbx::io::ExitCode;
     bbx::io::Outputs outs;
-    const bbx::io::Input in = bbx::io::read_input(input);
+    bbx::io::Input in = bbx::io::read_input(input);
     outs.protect(in);
     const std::vector<std::string> names{"imu.csv",     "gps.csv",     "factory.json",
                                          "poweron.json", "health.json", "events.json",
@@ -74,7 +75,9 @@ int main(int argc, char** argv) {
     bbx::parse::ParseOptions options;
     options.source_name = input;
     options.input_sha256 = in.sha256;  // hashed once, on read
-    const bbx::parse::ParseResult result = bbx::parse::parse_dump(in.bytes, options);
+    // The parser takes the bytes over and releases them behind its scan (peak memory).
+    const bbx::parse::ParseResult result =
+        bbx::parse::parse_dump_owned(std::move(in.bytes), options);
     print_summary(result);
     outs.create_dir(out_dir);
     std::vector<std::unique_ptr<bbx::io::OutputFile>> files;

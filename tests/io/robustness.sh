@@ -152,7 +152,7 @@ if mount -t tmpfs -o size=64k tmpfs "$full" 2>/dev/null; then
   export full
   "$parse" "$in/small.txt" -o "$full/p" 2>/dev/null
   (cd "$full/p" && sha256sum * > "$W/previous-set")
-  row diskfull "bbx-parse: previous complete set kept" 6 '$parse $in/crash.txt -o $full/p' '(cd $full/p && sha256sum -c --quiet $W/previous-set) && [ $(ls -A $full/p | wc -l) = 5 ]'
+  row diskfull "bbx-parse: previous complete set kept" 6 '$parse $in/crash.txt -o $full/p' '(cd $full/p && sha256sum -c --quiet $W/previous-set) && [ $(ls -A $full/p | wc -l) = 7 ]'
   row diskfull "bbx-fuse: no CSV, no sidecar" 6 '$fuse $in/crash.txt -o $full/o.csv' '! test -e $full/o.csv && ! test -e $full/o.json'
   row diskfull "bbx-sim: no output" 6 '$sim $in/scenario.json --truth $full/t.csv --samples $full/s.csv' '! test -e $full/t.csv && ! test -e $full/s.csv'
   rm -rf "$full/p"

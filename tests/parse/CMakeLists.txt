@@ -9,6 +9,7 @@ add_executable(bbx_parse_tests
   export_test.cpp
   decimal_test.cpp
   imu_csv_test.cpp
+  owned_input_test.cpp
 )
 target_link_libraries(bbx_parse_tests PRIVATE bbx::parse fmt::fmt GTest::gtest GTest::gtest_main)
 # decimal_test and imu_csv_test check internal fast paths against their plain references.

@@ -35,7 +35,9 @@ using DiagFn = std::function<void(Severity, DiagKind, std::size_t line, std::str
                                                            std::size_t line, const DiagFn& diag);
 
 struct Placement {
-  std::vector<std::int64_t> pos;  ///< chronological position of each kept record
+  /// Chronological position of each kept record (a slot offset or an SRAM address: 32 bits
+  /// suffice, and half the memory of 64: the m section's copy is alive at the parse's peak).
+  std::vector<std::uint32_t> pos;
   std::size_t rejected = 0;
   std::size_t expected = 0;
   std::size_t missing = 0;
@@ -58,7 +60,7 @@ Placement place_records(std::vector<T>& recs, const std::optional<RingGeometry>&
   }
   const bool declares_none = ring && !ring->first_address && !ring->last_address;
   // 1. Validate and compute keys, compacting rejected records out.
-  std::vector<std::int64_t> key;
+  std::vector<std::uint32_t> key;  // < 2^32: slot offsets within the ring, or SRAM addresses
   key.reserve(recs.size());
   std::size_t kept = 0;
   // One division per record: slot and boundary check together; position without a modulo.
@@ -93,7 +95,7 @@ Placement place_records(std::vector<T>& recs, const std::optional<RingGeometry>&
                            e.sram_address, *ring->first_address, *ring->last_address));
           ok = false;
         } else {
-          key.push_back(p);
+          key.push_back(static_cast<std::uint32_t>(p));  // 0 <= p <= last_pos < slot count
         }
       } else if (declares_none) {
         diag(Severity::error, DiagKind::outside_recorded_range, e.line, "address",
@@ -136,7 +138,7 @@ Placement place_records(std::vector<T>& recs, const std::optional<RingGeometry>&
                      [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     std::vector<T> sorted;
     sorted.reserve(recs.size());
-    std::vector<std::int64_t> sorted_key;
+    std::vector<std::uint32_t> sorted_key;
     sorted_key.reserve(key.size());
     for (const std::size_t i : perm) {
       sorted.push_back(std::move(recs[i]));
@@ -164,10 +166,10 @@ Placement place_records(std::vector<T>& recs, const std::optional<RingGeometry>&
       continue;
     }
     if (usable) {
-      const std::int64_t expected_next = kept > 0 ? key[kept - 1] + 1 : 0;
+      const std::int64_t expected_next = kept > 0 ? std::int64_t{key[kept - 1]} + 1 : 0;
       if (key[i] > expected_next) {
         recs[i].flags |= imu::flag_index_gap;
-        runs.push_back({expected_next, key[i] - 1});
+        runs.push_back({expected_next, std::int64_t{key[i]} - 1});
       }
     }
     if (kept != i) {
@@ -179,7 +181,7 @@ Placement place_records(std::vector<T>& recs, const std::optional<RingGeometry>&
   recs.resize(kept);
   key.resize(kept);
   if (usable) {
-    const std::int64_t next = kept > 0 ? key[kept - 1] + 1 : 0;
+    const std::int64_t next = kept > 0 ? std::int64_t{key[kept - 1]} + 1 : 0;
     if (next <= last_pos) runs.push_back({next, last_pos});
   }
   if (!runs.empty()) {

@@ -34,6 +34,11 @@ bool is_lower(char c) { return c >= 'a' && c <= 'z'; }
 class Parser {
  public:
   Parser(std::string_view input, ParseResult& r) : in_(input), r_(r), diags_(r) {}
+  /// The parser owns `input` and may release the memory of lines it has passed.
+  Parser(std::string& input, ParseResult& r) : Parser(std::string_view(input), r) {
+    owned_ = input.data();
+    released_ = owned_;
+  }
 
   void run() {
     r_.factory.spec = factory_fields;
@@ -45,6 +50,14 @@ class Parser {
     const std::size_t no = detail::for_each_line(
         in_, [this](std::string_view t, std::size_t n, std::size_t offset) {
           line_offset_ = offset;
+          // Nothing before the current line is read again (records keep copies, never views):
+          // an owned input is released behind the scan, so it and the samples are never both
+          // whole in memory.
+          constexpr std::size_t release_step = std::size_t{8} << 20;
+          if (owned_ != nullptr) {
+            const auto behind = static_cast<std::size_t>(owned_ + offset - released_);
+            if (behind >= release_step) released_ = release_pages(released_, behind);
+          }
           line(t, n);
         });
     end_of_input(no);
@@ -373,6 +386,8 @@ class Parser {
   bool end_seen_ = false;
   std::size_t end_line_ = 0;
   std::size_t line_offset_ = 0;
+  char* owned_ = nullptr;     ///< the input, if the parser owns it
+  char* released_ = nullptr;  ///< owned input before this is released
   std::vector<imu::ImuSample> imu_;
   std::vector<GpsRecord> gps_;
   std::vector<EventRecord> events_;
@@ -386,6 +401,16 @@ ParseResult parse_dump(std::string_view bytes, const ParseOptions& options) {
   r.input_bytes = bytes.size();
   r.input_sha256 = options.input_sha256.empty() ? sha256_hex(bytes) : options.input_sha256;
   Parser(bytes, r).run();
+  return r;
+}
+
+ParseResult parse_dump_owned(std::string&& bytes, const ParseOptions& options) {
+  ParseResult r;
+  r.source_name = options.source_name;
+  r.input_bytes = bytes.size();
+  r.input_sha256 = options.input_sha256.empty() ? sha256_hex(bytes) : options.input_sha256;
+  std::string owned = std::move(bytes);
+  Parser(owned, r).run();
   return r;
 }
 

@@ -73,6 +73,10 @@ struct ParseOptions {
 
 /// Parse a dump held in memory. Never throws on bad content: bad content becomes diagnostics.
 [[nodiscard]] ParseResult parse_dump(std::string_view bytes, const ParseOptions& options = {});
+/// The same result, taking the input over: the memory of lines already parsed is returned to the
+/// system during the parse (peak memory about the samples plus a few MiB instead of the input
+/// plus the samples). `bytes` is left empty.
+[[nodiscard]] ParseResult parse_dump_owned(std::string&& bytes, const ParseOptions& options = {});
 
 /// Raised when an input cannot be read (the content itself never raises).
 class ReadError : public std::runtime_error {

@@ -10,4 +10,10 @@ namespace bbx::parse {
 
 void advise_huge_pages(void* data, std::size_t bytes) noexcept;
 
+/// Returns the whole 2 MiB pages inside [data, data + bytes) to the kernel
+/// (madvise(MADV_DONTNEED): they read as zeros afterwards), for a buffer the caller owns and
+/// will not read there again; returns the end of the released part (`data` if none), where the
+/// next call should start. Lowers the peak memory of a parse that owns its input.
+char* release_pages(char* data, std::size_t bytes) noexcept;
+
 }  // namespace bbx::parse
