@@ -168,6 +168,35 @@ TEST(ImuCsv, WriterEqualsThePlainFormattersOnTheRigDumps) {
   EXPECT_GT(rows, 10000u);
 }
 
+TEST(ImuCsv, WriterEqualsThePlainFormattersOnTheLongestRows) {
+  std::vector<imu::ImuSample> rows(3000);  // enough longest rows to cross a 1 MiB block
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    imu::ImuSample& s = rows[i];
+    s.index = 4294967295u;
+    s.t_s = i % 2 ? -1.7976931348623157e308 : -123456789.123456;
+    s.accel_mps2 = Eigen::Vector3d(-1.23456789e-300, -2.2250738585072014e-308, -999999999.5);
+    s.gyro_rads = Eigen::Vector3d(-0.0, std::numeric_limits<double>::quiet_NaN(), -1e-5);
+    s.mag_uT = Eigen::Vector3d(-std::numeric_limits<double>::infinity(), -123456789.0, -0.000123456789);
+    s.accel_raw = {{-32768, -32768, -32768}};
+    s.gyro_raw = {{-32768, -32768, -32768}};
+    s.mag_raw = {{-32768, -32768, -32768}};
+    s.flags = 4294967295u;
+    s.sram_address = 4294967295u;
+    s.line = std::numeric_limits<std::size_t>::max();
+  }
+  std::ostringstream out;
+  write_imu_csv(out, rows);
+  std::string want;
+  for (std::size_t i = 0; i < imu_csv_columns.size(); ++i) {
+    if (i > 0) want += ',';
+    want += imu_csv_columns[i];
+  }
+  want += "\n";
+  for (const imu::ImuSample& s : rows) want += plain_row(s);
+  EXPECT_GT(want.size(), std::size_t{1} << 20);
+  EXPECT_EQ(out.str(), want);
+}
+
 TEST(ImuCsv, RoundTripKeepsRawExactlyAndSiToNineDigits) {
   const ParseResult r = parse_dump_file(test::testdata("rig/simulation_1/dump.txt"));
   std::ostringstream out;

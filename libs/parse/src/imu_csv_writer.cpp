@@ -18,8 +18,10 @@ void write_imu_csv(std::ostream& out, std::span<const imu::ImuSample> samples,
                    const ImuCsvColumns& c) {
   // Rows are formatted into one block and written when it is full: one write per MiB.
   constexpr std::size_t block = std::size_t{1} << 20;
+  // Longest row: every number at its longest, 22 commas and the newline, and the scratch bytes
+  // the last formatter may write past its text.
   constexpr std::size_t max_row = detail::max_fixed6_chars + 9 * detail::max_g9_chars +
-                                  13 * detail::max_int_chars + 24;
+                                  13 * detail::max_int_chars + 23 + detail::scratch_chars;
   std::string buf(block + max_row, '\0');
   char* const begin = buf.data();
   char* p = begin;
