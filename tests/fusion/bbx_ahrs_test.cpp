@@ -39,9 +39,48 @@ TEST(BbxAhrs, EstimatesTheGyroBiasAtRestAndHoldsTheAttitude) {
   EXPECT_LT(f.state().nwu_from_f.angularDistance(s.nwu_from_f) * deg, 0.1);
 }
 
+// The rest bias is a running mean over all supporting rest time: a new rest that starts with a
+// small residual rate (handling, below the rest thresholds) hardly moves a bias learned in an
+// earlier rest. (Restarting the mean at each rest set the bias to that residual.)
+TEST(BbxAhrs, ANewRestKeepsTheBiasOfAnEarlierRest) {
+  const Static s0 = at_rest(4.0, -6.0, 10.0);
+  const Eigen::Vector3d bias(0.004, -0.006, 0.008);         // rad/s: the truth
+  const Eigen::Vector3d residual(0.0, 0.0, 1.0 / deg);       // 1 deg/s, below rest_gyro_dps
+  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  for (int k = 0; k < 2000; ++k) f.update(bias, s0.accel_mps2, s0.mag_uT, true);  // 20 s rest
+  ASSERT_LT((f.state().gyro_bias_rads - bias).norm(), 1e-6);
+  // 5 s turn about the vertical at 30 deg/s (consistent accelerometer and field) ...
+  const double rate = 30.0 / deg;
+  Eigen::Quaterniond q = s0.nwu_from_f;
+  for (int k = 0; k < 500; ++k) {
+    q = Eigen::AngleAxisd(rate * 0.01, Eigen::Vector3d::UnitZ()) * q;
+    const Eigen::Vector3d w_f = q.conjugate() * Eigen::Vector3d(0.0, 0.0, rate);
+    f.update(w_f + bias, q.conjugate() * Eigen::Vector3d(0.0, 0.0, 9.81),
+             q.conjugate() * Eigen::Vector3d(20.0, 0.0, -45.0), true);
+  }
+  // ... then still, but the first 0.8 s with a residual rate (0.5 s to detect rest, 0.3 s used).
+  const Eigen::Vector3d accel = q.conjugate() * Eigen::Vector3d(0.0, 0.0, 9.81);
+  const Eigen::Vector3d mag = q.conjugate() * Eigen::Vector3d(20.0, 0.0, -45.0);
+  bool at_rest = false;
+  for (int k = 0; k < 80; ++k) at_rest = f.update(bias + residual, accel, mag, true).at_rest;
+  EXPECT_TRUE(at_rest);
+  // A low-pass of rest_bias_tau_s (3 s) over 0.3 s: about 10 % of the residual, not all of it.
+  EXPECT_LT((f.state().gyro_bias_rads - bias).norm(), 0.15 * residual.norm());
+}
+
+// The next two turn the field under a still device, which at rest is a disturbance (the field
+// may not turn in frame i; FieldTurningAtRestIsRejected): rest detection is held off (60 s),
+// and so is the motion bias, so that only the heading correction turns the attitude.
+BbxAhrsParams no_rest() {
+  BbxAhrsParams p;
+  p.rest_min_s = 60.0;
+  p.motion_bias_tau_s = 0.0;
+  return p;
+}
+
 TEST(BbxAhrs, TheMagnetometerNeverTilts) {
   const Static s = at_rest(5.0, 8.0, 0.0);
-  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  BbxAhrs f(no_rest(), 0.01);
   for (int k = 0; k < 500; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
   const auto before = bbx::fusion::euler_zyx_deg(f.state().nwu_from_f);
   // A field turned 60 deg about the vertical (same norm and dip: accepted): heading follows,
@@ -58,7 +97,7 @@ TEST(BbxAhrs, TheMagnetometerNeverTilts) {
 
 TEST(BbxAhrs, RateOfTheHeadingCorrectionIsBounded) {
   const Static s = at_rest(0.0, 0.0, 0.0);
-  BbxAhrsParams p;
+  const BbxAhrsParams p = no_rest();
   BbxAhrs f(p, 0.01);
   for (int k = 0; k < 500; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
   // The field turns 90 deg at once (the low-passed field passes through a shorter vector, so it
@@ -72,20 +111,46 @@ TEST(BbxAhrs, RateOfTheHeadingCorrectionIsBounded) {
   EXPECT_GT(moved, p.heading_max_rate_dps * 10.0 * 0.99);
 }
 
+// At rest the field may not turn in frame i: a field turned by 20 deg about the vertical (norm
+// and dip unchanged, so the norm / dip test accepts it) leaves the heading where the gyro holds it.
+TEST(BbxAhrs, FieldTurningAtRestIsRejected) {
+  const Static s = at_rest(3.0, -2.0, 40.0);
+  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  for (int k = 0; k < 1000; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
+  const double yaw0 = bbx::fusion::euler_zyx_deg(f.state().nwu_from_f).yaw_deg;
+  const Eigen::Vector3d turned =
+      s.nwu_from_f.conjugate() * (Eigen::AngleAxisd(20.0 / deg, Eigen::Vector3d::UnitZ()) *
+                                  (s.nwu_from_f * s.mag_uT));
+  bool used = true;
+  for (int k = 0; k < 3000; ++k) used = f.update(Eigen::Vector3d::Zero(), s.accel_mps2, turned, true).mag_used;
+  EXPECT_FALSE(used);
+  // What leaks in while the 1 s low-pass passes the 6 deg tolerance (0.36 s of the 20 deg step)
+  // at up to heading_max_rate_dps (2 deg/s): at most 0.72 deg, instead of following by 20.
+  EXPECT_NEAR(bbx::fusion::euler_zyx_deg(f.state().nwu_from_f).yaw_deg, yaw0, 0.8);
+}
+
 TEST(MagDisturbance, RejectsNormAndDipChangesAndAdoptsASteadyNewField) {
-  bbx::fusion::MagDisturbanceParams p;
+  const auto c = bbx::fusion::make_mag_disturbance_coeffs(bbx::fusion::MagDisturbanceParams{});
   bbx::fusion::MagReference ref;
-  const double dip = 66.0 / deg;
-  EXPECT_TRUE(bbx::fusion::classify_field(ref, 49.0, dip, 0.01, true, p));
-  EXPECT_FALSE(bbx::fusion::classify_field(ref, 49.0 * 1.2, dip, 0.01, true, p));
-  EXPECT_FALSE(bbx::fusion::classify_field(ref, 49.0, dip + 8.0 / deg, 0.01, true, p));
-  EXPECT_TRUE(bbx::fusion::classify_field(ref, 49.0 * 1.05, dip + 3.0 / deg, 0.01, true, p));
+  // A field of norm n and dip d: horizontal n cos d, downward n sin d.
+  const auto field = [&](double norm_uT, double dip_deg) {
+    return bbx::fusion::classify_field(ref, norm_uT * std::cos(dip_deg / deg),
+                                       norm_uT * std::sin(dip_deg / deg), 0.01, true, c);
+  };
+  EXPECT_TRUE(field(49.0, 66.0));
+  EXPECT_NEAR(ref.dip.dip_rad() * deg, 66.0, 1e-12);
+  EXPECT_FALSE(field(49.0 * 1.2, 66.0));  // norm off by 20 % (tolerance 10 %)
+  EXPECT_FALSE(field(49.0, 66.0 + 6.5));  // dip off by 6.5 deg (tolerance 6 deg)
+  EXPECT_FALSE(field(49.0, 66.0 - 6.5));
+  EXPECT_TRUE(field(49.0 * 1.05, 66.0 + 5.5));
+  EXPECT_TRUE(field(49.0 * 0.95, 66.0 - 5.5));
   bool accepted = false;
   int k = 0;
-  for (; k < 5000 && !accepted; ++k) accepted = bbx::fusion::classify_field(ref, 60.0, dip, 0.01, true, p);
+  for (; k < 5000 && !accepted; ++k) accepted = field(60.0, 66.0);
   EXPECT_TRUE(accepted);
-  EXPECT_NEAR(k * 0.01, p.new_ref_s, 0.05);
+  EXPECT_NEAR(k * 0.01, c.p.new_ref_s, 0.05);
   EXPECT_NEAR(ref.norm_uT, 60.0, 1e-9);
+  EXPECT_NEAR(ref.dip.dip_rad() * deg, 66.0, 1e-9);
 }
 
 TEST(BbxAhrs, ValidateNamesEveryBadParameter) {

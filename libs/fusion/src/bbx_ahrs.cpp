@@ -24,6 +24,15 @@ double small_atan2(double y, double x) {
   return std::atan2(y, x);
 }
 
+// Normalises a quaternion that is already near unit length (each update moves |q|^2 by
+// O((w T)^2)): one Newton step for 1 / sqrt(n2) (relative error 3/8 (n2 - 1)^2, below 4e-9),
+// exact normalisation only in the rare case of a larger deviation.
+void renormalise(Eigen::Quaterniond& q) {
+  const double n2 = q.squaredNorm();
+  if (std::abs(n2 - 1.0) < 1e-4) q.coeffs() *= 1.5 - 0.5 * n2;
+  else q.normalize();
+}
+
 Eigen::Vector3d clamp_abs(const Eigen::Vector3d& v, double limit) {
   return v.cwiseMax(-limit).cwiseMin(limit);
 }
@@ -60,17 +69,19 @@ bool BbxAhrs::update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3
                      (accel_mps2 - s.accel_lp_mps2).squaredNorm() < c.rest_accel2_mps4;
   s.still_s = still ? s.still_s + c.dt_s : 0.0;
   if (s.still_s < c.p.rest_min_s) {
-    s.rest_s = 0.0;
+    s.bias_support_s -= c.k_bias_forget * s.bias_support_s;
     return false;
   }
-  // At rest the gyro measures its bias (plus noise and the earth rate, ~0.004 deg/s).
-  s.rest_s += c.dt_s;
-  s.gyro_bias_rads += lp_gain(c.dt_s, c.p.rest_bias_tau_s, s.rest_s) * (gyro_rads - s.gyro_bias_rads);
+  // At rest the gyro measures its bias (plus noise and the earth rate, ~0.004 deg/s): running
+  // mean over all supporting rest time, at most rest_bias_tau_s.
+  s.bias_support_s += c.dt_s;
+  s.gyro_bias_rads += lp_gain(c.dt_s, c.p.rest_bias_tau_s, s.bias_support_s) * (gyro_rads - s.gyro_bias_rads);
   s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, c.bias_max_rads);
   return true;
 }
 
-bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& correction_e) {
+bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest,
+                           Eigen::Vector3d& correction_e) {
   const BbxAhrsCoeffs& c = coeffs_;
   const BbxAhrsParams& p = c.p;
   auto& s = state_;
@@ -79,46 +90,92 @@ bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, Eigen::Vector3d& c
   // Low-pass in frame i, where gravity is (almost) constant and a bounded velocity makes the
   // linear acceleration average to zero; then rotate the filtered "up" onto z (about a
   // horizontal axis only).
-  const double k = s.t_s >= 0.5 * p.tilt_tau_s ? c.k_tilt : lp_gain(c.dt_s, 0.5 * p.tilt_tau_s, s.t_s);
+  double k = s.t_s >= 0.5 * p.tilt_tau_s ? c.k_tilt : lp_gain(c.dt_s, 0.5 * p.tilt_tau_s, s.t_s);
+  if (at_rest) k = std::max(k, c.k_tilt_rest);
   s.accel_i_lp1_mps2 += k * (i_from_f_ * accel_mps2 - s.accel_i_lp1_mps2);
   s.accel_i_lp2_mps2 += k * (s.accel_i_lp1_mps2 - s.accel_i_lp2_mps2);
   const Eigen::Vector3d a_e = nwu_from_i_ * s.accel_i_lp2_mps2;
-  // The rotation taking unit u = a_e / |a_e| onto z: q ~ [1 + u.z, u x z] (no trigonometry).
-  const double inv = 1.0 / a_e.norm();
-  const double w = 1.0 + a_e.z() * inv, x = a_e.y() * inv, y = -a_e.x() * inv;
-  if (!(w > 1e-6)) return false;  // filtered "up" pointing down: cannot happen after the start
-  const double n = 1.0 / std::sqrt(w * w + x * x + y * y);
-  s.nwu_from_i = Eigen::Quaterniond(w * n, x * n, y * n, 0.0) * s.nwu_from_i;
-  correction_e += Eigen::Vector3d(2.0 * x * n, 2.0 * y * n, 0.0);  // ~ angle * axis
+  // The rotation taking a_e onto z, about the horizontal axis a_e x z. Within 30 deg of "up"
+  // (every update after the first few: each one removes the error, the next sees only what the
+  // low-pass moved since) its small-angle form [1, a_y / 2a_z, -a_x / 2a_z, 0]: one division,
+  // the angle right to second order, and what is left stays in a_e for the next update, so the
+  // fixed point (a_e on z) is exact. Renormalised at the end of the update.
+  const double ax = a_e.x(), ay = a_e.y(), az = a_e.z();
+  const double e2 = ax * ax + ay * ay;
+  double w = 1.0, x = 0.0, y = 0.0;
+  if (az > 0.0 && 3.0 * e2 < az * az) {
+    const double half_inv_z = 0.5 / az;
+    x = ay * half_inv_z;
+    y = -ax * half_inv_z;
+  } else {  // exact: q ~ [|a_e| + a_e,z, a_e x z], |q|^2 = 2 |a_e| (|a_e| + a_e,z)
+    const double norm_a = std::sqrt(e2 + az * az);
+    if (!(norm_a + az > 1e-6 * norm_a)) return false;  // "up" pointing down: only at the start
+    const double n = 1.0 / std::sqrt(2.0 * norm_a * (norm_a + az));
+    w = (norm_a + az) * n;
+    x = ay * n;
+    y = -ax * n;
+  }
+  s.nwu_from_i = Eigen::Quaterniond(w, x, y, 0.0) * s.nwu_from_i;
+  correction_e += Eigen::Vector3d(2.0 * x, 2.0 * y, 0.0);  // ~ angle * axis
   return true;
 }
 
-bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, Eigen::Vector3d& correction_e) {
+bool BbxAhrs::field_still_at_rest() {
+  auto& s = state_;
+  if (s.rest_mag_s == 0.0) s.rest_mag_i_uT = s.mag_i_lp_uT;
+  // The angle between the horizontal parts (in frame i, about its vertical u) of the low-passed
+  // field and of its mean over this rest, against the dip tolerance: a disturbance that turns
+  // the field is caught long before its norm changes (3D angles shrink by cos dip).
+  const Eigen::Vector3d u = nwu_from_i_.row(2).transpose();
+  const Eigen::Vector3d now = s.mag_i_lp_uT - s.mag_i_lp_uT.dot(u) * u;
+  const Eigen::Vector3d ref = s.rest_mag_i_uT - s.rest_mag_i_uT.dot(u) * u;
+  const double dot = now.dot(ref);
+  const double n2 = now.squaredNorm() * ref.squaredNorm();
+  if (!(dot > 0.0 && dot * dot >= coeffs_.mag.cos_dip_tol * coeffs_.mag.cos_dip_tol * n2)) {
+    s.mag_lp_s = 0.0;  // as a rejection: the heading waits for the low-pass to clear
+    return false;
+  }
+  s.rest_mag_s += coeffs_.dt_s;
+  s.rest_mag_i_uT += (coeffs_.dt_s / s.rest_mag_s) * (s.mag_i_lp_uT - s.rest_mag_i_uT);
+  return true;
+}
+
+bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest,
+                              Eigen::Vector3d& correction_e) {
   const BbxAhrsCoeffs& c = coeffs_;
   const BbxAhrsParams& p = c.p;
   auto& s = state_;
   // Low-pass in frame i (noise; the field is constant there), then the tests and the heading on
   // it. After a rejection the heading waits 3 low-pass time constants, until the disturbed
-  // samples have (95 %) left the low-pass.
+  // samples have (95 %) left the low-pass. (A shorter low-pass for the tests alone rejects a
+  // disturbance sooner but, on BROAD, rejects noise too: 0.2 s gave 2.11 deg, 1 s 1.96 deg, both
+  // measured before the rest test below existed.)
   const double k = s.t_s >= p.mag_lp_tau_s ? c.k_mag_lp : lp_gain(c.dt_s, p.mag_lp_tau_s, s.t_s);
   s.mag_i_lp_uT += k * (i_from_f_ * mag_uT - s.mag_i_lp_uT);
   // nwu_from_i_ is from before the tilt correction of this update: the heading uses the
   // horizontal components, which a small tilt step changes only to second order.
   const Eigen::Vector3d m_e = nwu_from_i_ * s.mag_i_lp_uT;
   const double h2 = m_e.x() * m_e.x() + m_e.y() * m_e.y();
-  const double norm2 = h2 + m_e.z() * m_e.z();
-  if (!(h2 > 0.0025 * norm2)) return false;  // field (almost) vertical: heading unobservable
+  if (!(h2 > 0.0025 * (h2 + m_e.z() * m_e.z()))) return false;  // field (almost) vertical
+  if (!at_rest) s.rest_mag_s = 0.0;
+  else if (!field_still_at_rest()) return false;
   const double h = std::sqrt(h2);
-  const bool accepted =
-      classify_field(s.mag, std::sqrt(norm2), std::atan2(-m_e.z(), h), c.dt_s, /*learn=*/true, p.mag);
+  const bool accepted = classify_field(s.mag, h, -m_e.z(), c.dt_s, /*learn=*/true, c.mag);
   s.mag_lp_s = accepted ? s.mag_lp_s + c.dt_s : 0.0;
   if (accepted && s.mag_lp_s < 3.0 * p.mag_lp_tau_s && s.t_s > s.mag_lp_s) return false;
   if (!accepted && s.mag.disturbed_s < p.mag_max_reject_s) return false;
   const double max_step = c.max_heading_step_rad * (accepted ? 1.0 : p.mag_rejected_rate_factor);
-  // Heading error: the horizontal field should point to magnetic north (+x of nwu).
-  const double psi = small_atan2(m_e.y(), m_e.x());
-  const double kh = s.t_s >= p.heading_tau_s ? c.k_heading : lp_gain(c.dt_s, p.heading_tau_s, s.t_s);
-  const double step = std::clamp(-psi * kh, -max_step, max_step);
+  // Gain: the running one (a running mean at the start), or the rest one if larger. cos_sat:
+  // the precomputed saturation angle, for the two constant gains at the full rate only.
+  double kh = c.k_heading, cos_sat = c.cos_heading_sat;
+  if (s.t_s < p.heading_tau_s) kh = lp_gain(c.dt_s, p.heading_tau_s, s.t_s), cos_sat = -2.0;
+  if (at_rest && c.k_heading_rest > kh) kh = c.k_heading_rest, cos_sat = c.cos_heading_sat_rest;
+  if (!accepted) cos_sat = -2.0;
+  // Heading error psi = atan2(m_e,y, m_e,x): the horizontal field should point to magnetic
+  // north (+x of nwu). Beyond the saturation angle the clamp leaves only its sign.
+  const double step = m_e.x() < cos_sat * h
+                          ? (m_e.y() >= 0.0 ? -max_step : max_step)
+                          : std::clamp(-small_atan2(m_e.y(), m_e.x()) * kh, -max_step, max_step);
   // Rz(step) to first order; renormalised at the end of the update.
   s.nwu_from_i = Eigen::Quaterniond(1.0, 0.0, 0.0, 0.5 * step) * s.nwu_from_i;
   // Vertical-axis bias from the accepted field's corrections only.
@@ -138,12 +195,13 @@ BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vecto
   step.at_rest = update_rest(gyro_rads, accel_mps2);
   // Strapdown integration of the bias-corrected gyro, i_from_f <- i_from_f (x) [1, w dt / 2].
   const Eigen::Vector3d half = (0.5 * dt) * (gyro_rads - s.gyro_bias_rads);
-  s.i_from_f = (s.i_from_f * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z())).normalized();
+  s.i_from_f = s.i_from_f * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z());
+  renormalise(s.i_from_f);
   i_from_f_ = s.i_from_f.toRotationMatrix();
   nwu_from_i_ = s.nwu_from_i.toRotationMatrix();
   Eigen::Vector3d correction_e = Eigen::Vector3d::Zero();
-  step.accel_used = correct_tilt(accel_mps2, correction_e);
-  if (use_mag && mag_uT.squaredNorm() > 0.0) step.mag_used = correct_heading(mag_uT, correction_e);
+  step.accel_used = correct_tilt(accel_mps2, step.at_rest, correction_e);
+  if (use_mag && mag_uT.squaredNorm() > 0.0) step.mag_used = correct_heading(mag_uT, step.at_rest, correction_e);
   // In motion the corrections' mean rate is the bias error (Mahony2008 (13)): horizontal axes
   // from the tilt, the vertical from an accepted field.
   if (!step.at_rest && coeffs_.k_motion_bias > 0.0 && s.t_s > coeffs_.p.tilt_tau_s &&
@@ -151,7 +209,7 @@ BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vecto
     s.gyro_bias_rads -= (coeffs_.k_motion_bias / dt) * (s.nwu_from_f.conjugate() * correction_e);
     s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, coeffs_.bias_max_rads);
   }
-  s.nwu_from_i.normalize();
+  renormalise(s.nwu_from_i);
   s.nwu_from_f = s.nwu_from_i * s.i_from_f;
   s.t_s += dt;
   return step;
