@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -54,8 +55,8 @@ void print_summary(const bbx::parse::ParseResult& r) {
 int main(int argc, char** argv) {
   CLI::App app{"bbx-parse: verify and decode a black-box serial dump (docs/dump-format.md)"};
   bbx::app::setup(app, "bbx-parse",
-                  "Outputs: imu.csv gps.csv factory.json poweron.json parse-report.json "
-                  "(docs/bbx-parse.md), written all or nothing.");
+                  "Outputs: imu.csv gps.csv factory.json poweron.json health.json events.json "
+                  "parse-report.json (docs/bbx-parse.md), written all or nothing.");
   std::string input;
   std::string out_dir;
   bool strict = false;
@@ -65,14 +66,18 @@ int main(int argc, char** argv) {
   return bbx::app::run(app, argc, argv, [&] {
     using bbx::io::ExitCode;
     bbx::io::Outputs outs;
-    const bbx::io::Input in = bbx::io::read_input(input);
+    bbx::io::Input in = bbx::io::read_input(input);
     outs.protect(in);
-    const std::vector<std::string> names{"imu.csv", "gps.csv", "factory.json", "poweron.json",
+    const std::vector<std::string> names{"imu.csv",     "gps.csv",     "factory.json",
+                                         "poweron.json", "health.json", "events.json",
                                          "parse-report.json"};
     outs.claim_in_dir(out_dir, names);
     bbx::parse::ParseOptions options;
     options.source_name = input;
-    const bbx::parse::ParseResult result = bbx::parse::parse_dump(in.bytes, options);
+    options.input_sha256 = in.sha256;  // hashed once, on read
+    // The parser takes the bytes over and releases them behind its scan (peak memory).
+    const bbx::parse::ParseResult result =
+        bbx::parse::parse_dump_owned(std::move(in.bytes), options);
     print_summary(result);
     outs.create_dir(out_dir);
     std::vector<std::unique_ptr<bbx::io::OutputFile>> files;
@@ -81,7 +86,9 @@ int main(int argc, char** argv) {
     bbx::parse::write_gps_csv(files[1]->stream(), result);
     files[2]->stream() << bbx::parse::factory_json(result);
     files[3]->stream() << bbx::parse::poweron_json(result);
-    files[4]->stream() << bbx::parse::report_json(result, bbx::parse::ReportOptions{strict});
+    files[4]->stream() << bbx::parse::health_json(result);
+    files[5]->stream() << bbx::parse::events_json(result);
+    files[6]->stream() << bbx::parse::report_json(result, bbx::parse::ReportOptions{strict});
     bbx::io::commit_all(files);
     if (!result.is_dump) throw bbx::io::Failure(ExitCode::invalid, input + ": not a dump");
     if (strict && result.error_count() > 0)
