@@ -231,6 +231,16 @@ TEST(ImuCsv, SubsetOfColumnsInAnyOrder) {
   EXPECT_EQ(ImuCsvTable::csv_line(0), 2u);
 }
 
+// A header that is the whole input (no line terminator) is a table without rows; once this read
+// past the end of the input (fuzz finding, imu.csv fuzz target).
+TEST(ImuCsv, HeaderWithoutTerminatorIsAnEmptyTable) {
+  for (const char* text : {"gz_rads,t_s,gx_rads,gy_rads", "gz_rads,t_s,gx_rads,gy_rads\r"}) {
+    const ImuCsvTable t = read_imu_csv(text, "s");
+    EXPECT_TRUE(t.samples.empty()) << text;
+    EXPECT_TRUE(t.has.gyro_si);
+  }
+}
+
 struct Bad {
   const char* what;
   std::string text;

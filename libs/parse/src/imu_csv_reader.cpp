@@ -43,7 +43,8 @@ class Reader {
     ImuCsvTable t;
     t.has = has_;
     // One allocation (every later line is a row), huge pages hinted: no regrowth copies.
-    const std::string_view body = in_.substr(pos_);
+    // pos_ is past the end when the header was the last line without a terminator.
+    const std::string_view body = pos_ < in_.size() ? in_.substr(pos_) : std::string_view{};
     const auto rows = static_cast<std::size_t>(std::count(body.begin(), body.end(), '\n')) + 1;
     t.samples.reserve(rows);
     advise_huge_pages(t.samples.data(), t.samples.capacity() * sizeof(imu::ImuSample));
