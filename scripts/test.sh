@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The project's test command (README "Run the tests"; .ci/run calls exactly this).
 #  1. installs the Debian packages (scripts/install-deps.sh),
-#  2. builds Release and runs the whole ctest suite (unit + e2e),
+#  2. builds Release (without bench/) and runs the whole ctest suite (unit + e2e),
 #  3. builds the unit tests with AddressSanitizer + UndefinedBehaviorSanitizer and runs them,
 #  4. runs the reader fuzzers (libFuzzer, clang; five readers + the dump writers) for BBX_FUZZ_SECONDS (default 90) in total (split in fuzz/run.sh).
 # Build trees: build/release, build/asan, build/fuzz. Exit status non-zero on any failure.
@@ -12,7 +12,8 @@ jobs=${BBX_JOBS:-$(nproc)}
 bash scripts/install-deps.sh
 
 echo "== release build + all tests"
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
+# Benchmarks are measured by hand (bench/README.md), not run here: not built, to keep CI short.
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DBBX_BUILD_BENCH=OFF
 cmake --build build/release -j "$jobs"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 
