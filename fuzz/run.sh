@@ -14,6 +14,9 @@
 # Rates measured per target: fuzz/README.md.
 set -euo pipefail
 seconds=${1:-90}
+# A fixed mutation seed (default 1) makes a CI finding reproducible: rerun with the same seed and
+# time. BBX_FUZZ_SEED=0 lets libFuzzer pick one (for long runs by hand).
+fuzz_seed=${BBX_FUZZ_SEED:-1}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${2:-$root/build-fuzz}
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -49,7 +52,7 @@ run() {  # run TARGET CORPUS PERCENT MAX_LEN
   local t=$(( seconds * $3 / 100 ))
   [ "$t" -ge 1 ] || t=1
   echo "== $1: ${t}s, corpus $(ls "$work/$2" | wc -l) files, -max_len=$4"
-  "$build/fuzz/$1" -max_total_time="$t" -max_len="$4" -timeout=10 -rss_limit_mb=2048 \
+  "$build/fuzz/$1" -seed="$fuzz_seed" -max_total_time="$t" -max_len="$4" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$1-" "$work/$2" >"$work/$1.log" 2>&1 || status=$?
   grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|ERROR|SUMMARY" "$work/$1.log" || true
 }

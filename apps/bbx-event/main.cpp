@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
     options.input_sha256 = in.sha256;  // hashed once, on read
     const bbx::parse::ParseResult dump = bbx::parse::parse_dump(in.bytes, options);
     if (!dump.is_dump) throw bbx::io::Failure(ExitCode::invalid, input_path + ": not a dump");
+    if (dump.imu.samples.size() < 2) throw bbx::io::Failure(ExitCode::invalid, input_path + ": fewer than 2 IMU samples");
     const bbx::calib::Calibration calib = calib_in ? bbx::calib::read_calibration_input(*calib_in) : bbx::calib::Calibration{};
     const auto samples = bbx::calib::apply_calibration(calib, dump.imu.samples);
     std::vector<std::string> assumed;

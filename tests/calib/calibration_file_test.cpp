@@ -83,6 +83,16 @@ TEST(CalibrationFile, ErrorsNameTheField) {
   EXPECT_THROW((void)read_calibration_text("{not json"), CalibrationFileError);
 }
 
+// Fuzz finding: a number that overflows a double is valid JSON grammar but nlohmann throws
+// out_of_range (not parse_error) for it; it must still be a CalibrationFileError, never terminate.
+TEST(CalibrationFile, NumberThatOverflowsADoubleIsAFileError) {
+  std::string text = write_calibration(example());
+  const auto at = text.find("0.0087");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 6, "1.5e604998758");
+  EXPECT_THROW((void)read_calibration_text(text), CalibrationFileError);
+}
+
 TEST(ImuModelApply, CorrectionModelsOfTheContract) {
   const Calibration c = example();
   imu::ImuSample s;

@@ -272,9 +272,14 @@ elif [ "$("$parse" "$W/probe.txt" -o "$out/probe" 2>&1 | grep -c ': error: ')" -
   export limit_kb
   row memory "bbx-parse: $((gb / 1000000)) MB of garbage" 0 '/usr/bin/time -f "%M" -o $W/rss $parse $W/garbage.txt -o $out/g' '[ $(tail -1 $W/rss) -le $limit_kb ]'
   echo "     bbx-parse peak RSS $(tail -1 "$W/rss" 2>/dev/null) KiB for $gb bytes (bound $limit_kb KiB)"
+  # Every other tool that reads a dump parses it the same way: same bound, and no samples is an
+  # invalid input (4), never a crash or an output.
+  row memory "bbx-fuse: $((gb / 1000000)) MB of garbage" 4 '/usr/bin/time -f "%M" -o $W/rss $fuse $W/garbage.txt -o $out/g.csv' '[ $(tail -1 $W/rss) -le $limit_kb ] && ! test -e $out/g.csv'
+  row memory "bbx-nav: $((gb / 1000000)) MB of garbage" 4 '/usr/bin/time -f "%M" -o $W/rss $nav $W/garbage.txt -o $out/gn.csv' '[ $(tail -1 $W/rss) -le $limit_kb ] && ! test -e $out/gn.csv'
+  row memory "bbx-event: $((gb / 1000000)) MB of garbage" 4 '/usr/bin/time -f "%M" -o $W/rss $event $W/garbage.txt -q -o $out/ge' '[ $(tail -1 $W/rss) -le $limit_kb ] && grep -q "fewer than 2 IMU samples" $W/stderr && ! test -e $out/ge/event.json'
+  row memory "bbx-calib gyro: $((gb / 1000000)) MB of garbage" 4 '/usr/bin/time -f "%M" -o $W/rss $calib gyro $W/garbage.txt -o $out/gc.json' '[ $(tail -1 $W/rss) -le $limit_kb ] && ! test -e $out/gc.json'
+  row memory "bbx-calib selftest: $((gb / 1000000)) MB of garbage" 4 '/usr/bin/time -f "%M" -o $W/rss $calib selftest $W/garbage.txt' '[ $(tail -1 $W/rss) -le $limit_kb ]'
   rm -f "$W/garbage.txt"
-
-
 else
   echo "skip memory: bbx-parse lists every diagnostic (no cap yet: helper parser's part of issue 9); the 100 MB garbage row did not run"
 fi

@@ -208,7 +208,8 @@ Calibration read_calibration_text(const std::string& text) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range 406: a number that overflows a double ("1e400").
     throw CalibrationFileError("", std::string("not valid JSON: ") + e.what());
   }
   if (get_str(at(j, "format", ""), "/format") != "bbx-calibration") {
