@@ -1,7 +1,8 @@
 # bbx::nav tests (ctest label `nav`): WGS84 / IGRF-13 against published values, the navigator
 # against the simulator's truth (libs/sim).
-add_executable(bbx_nav_tests geodesy_test.cpp)
+add_executable(bbx_nav_tests geodesy_test.cpp eskf_test.cpp)
 target_link_libraries(bbx_nav_tests PRIVATE bbx::nav GTest::gtest_main)
+target_include_directories(bbx_nav_tests PRIVATE ${CMAKE_SOURCE_DIR}/libs/nav/src)  # eskf_test: internal pieces
 bbx_target_warnings(bbx_nav_tests)
 gtest_discover_tests(bbx_nav_tests PROPERTIES LABELS nav DISCOVERY_TIMEOUT 60)
 

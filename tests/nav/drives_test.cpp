@@ -15,7 +15,9 @@ class Drives : public ::testing::TestWithParam<const char*> {};
 TEST_P(Drives, AccuracyAgainstTruth) {
   const auto d = navtest::simulate_drive(GetParam());
   bbx::nav::NavInput in{d.calibrated, d.gps, d.scenario.body_from_mpu, d.scenario.earth.gravity_mps2};
-  const auto r = bbx::nav::navigate(in, navtest::sim_params());
+  auto params = navtest::sim_params();
+  params.forward_samples = true;  // acceptance 2 compares the filter alone
+  const auto r = bbx::nav::navigate(in, params);
   const auto s = navtest::compare(d, r.smoothed);
   const auto f = navtest::compare(d, r.forward);
   const auto mw = navtest::madgwick_tilt(d);

@@ -56,18 +56,63 @@ void BlockTransition::add(const Mat3& r, const Vec3& f, double dt) {
   t_ += dt;
 }
 
-Cov BlockTransition::phi(const Mat3& r_end) const {
-  Cov F = Cov::Identity();
-  F.block<3, 3>(ia, ia) = r_end.transpose() * r0_;
-  F.block<3, 3>(ia, ibg) = -r_end.transpose() * s_r_;
-  F.block<3, 3>(iv, ia) = -skew(dv_) * r0_;
-  F.block<3, 3>(iv, ibg) = vbg_;
-  F.block<3, 3>(iv, iba) = -s_r_;
-  F.block<3, 3>(ip, iv) = Mat3::Identity() * t_;
-  F.block<3, 3>(ip, ia) = -p_dv_ * r0_;
-  F.block<3, 3>(ip, ibg) = p_vbg_;
-  F.block<3, 3>(ip, iba) = -p_sr_;
+Transition BlockTransition::phi(const Mat3& r_end) const {
+  Transition F;
+  F.tt = r_end.transpose() * r0_;
+  F.tbg = -r_end.transpose() * s_r_;
+  F.vt = -skew(dv_) * r0_;
+  F.vbg = vbg_;
+  F.vba = -s_r_;
+  F.pv = t_;
+  F.pt = -p_dv_ * r0_;
+  F.pbg = p_vbg_;
+  F.pba = -p_sr_;
   return F;
+}
+
+Cov Transition::apply(const Cov& M) const {
+  const auto a = M.middleRows<3>(ia), v = M.middleRows<3>(iv), p = M.middleRows<3>(ip);
+  const auto bg = M.middleRows<3>(ibg), ba = M.middleRows<3>(iba);
+  // lazyProduct: coefficient-wise loops; Eigen's blocked GEMM costs more at 3 x 3 x 15.
+  Cov out;
+  out.middleRows<3>(ia) = tt.lazyProduct(a) + tbg.lazyProduct(bg);
+  out.middleRows<3>(iv) = vt.lazyProduct(a) + v + vbg.lazyProduct(bg) + vba.lazyProduct(ba);
+  out.middleRows<3>(ip) = pt.lazyProduct(a) + pv * v + p + pbg.lazyProduct(bg) + pba.lazyProduct(ba);
+  out.middleRows<3>(ibg) = bg;
+  out.middleRows<3>(iba) = ba;
+  return out;
+}
+
+Cov Transition::propagate(const Cov& P, const Cov& Q) const {
+  return apply(apply(P).transpose()) + Q;
+}
+
+Cov Transition::dense() const {
+  Cov F = Cov::Identity();
+  F.block<3, 3>(ia, ia) = tt;
+  F.block<3, 3>(ia, ibg) = tbg;
+  F.block<3, 3>(iv, ia) = vt;
+  F.block<3, 3>(iv, ibg) = vbg;
+  F.block<3, 3>(iv, iba) = vba;
+  F.block<3, 3>(ip, iv) = Mat3::Identity() * pv;
+  F.block<3, 3>(ip, ia) = pt;
+  F.block<3, 3>(ip, ibg) = pbg;
+  F.block<3, 3>(ip, iba) = pba;
+  return F;
+}
+
+PackedCov::PackedCov(const Cov& P) {
+  std::size_t k = 0;
+  for (int c = 0; c < 15; ++c)
+    for (int r = 0; r <= c; ++r) upper_[k++] = P(r, c);
+}
+
+Cov PackedCov::unpack() const {
+  Cov P;
+  std::size_t k = 0;
+  for (int c = 0; c < 15; ++c)
+    for (int r = 0; r <= c; ++r) P(r, c) = P(c, r) = upper_[k++];
+  return P;
 }
 
 void integrate(Nominal& x, const Vec3& gyro, const Vec3& accel, double dt, const Earth& earth) {

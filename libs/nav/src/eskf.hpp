@@ -1,6 +1,7 @@
 #pragma once
 // Error-state Kalman filter pieces (docs/nav.md): nominal kinematics, block transition matrix,
 // the measurement update, and the boxplus/boxminus of the state. Internal to libs/nav.
+#include <array>
 #include <cmath>
 
 #include <Eigen/Cholesky>
@@ -36,6 +37,32 @@ struct Earth {
   Vec3 rate_ned_rads = Vec3::Zero();  ///< Earth rotation in NED (zero = not modelled)
 };
 
+/// A block's transition matrix Phi kept as its non-trivial 3x3 blocks (docs/nav.md
+/// "Propagation"): Phi = I except the attitude, velocity and position rows.
+struct Transition {
+  Mat3 tt = Mat3::Identity(), tbg = Mat3::Zero();                    // attitude row
+  Mat3 vt = Mat3::Zero(), vbg = Mat3::Zero(), vba = Mat3::Zero();     // velocity row (Phi_vv = I)
+  Mat3 pt = Mat3::Zero(), pbg = Mat3::Zero(), pba = Mat3::Zero();     // position row (Phi_pp = I)
+  double pv = 0.0;                                                    // Phi_pv = T I
+  /// Phi M, block by block (81 of Phi's 225 entries are non-trivial).
+  [[nodiscard]] Cov apply(const Cov& M) const;
+  /// P <- Phi P Phi' + Q (Groves2013 sec. 3.2.2), computed as Phi (Phi P)' for symmetric P.
+  [[nodiscard]] Cov propagate(const Cov& P, const Cov& Q) const;
+  [[nodiscard]] Cov dense() const;
+};
+
+/// A symmetric 15 x 15 matrix stored as its upper triangle (120 of 225 entries): the forward pass
+/// keeps two covariances per node for the smoother.
+class PackedCov {
+ public:
+  PackedCov() = default;
+  explicit PackedCov(const Cov& P);
+  [[nodiscard]] Cov unpack() const;
+
+ private:
+  std::array<double, 120> upper_{};
+};
+
 /// Accumulates one block's transition matrix from the per-sample rotation and specific force
 /// (closed-form integrals of the error dynamics, docs/nav.md "Propagation").
 class BlockTransition {
@@ -44,7 +71,7 @@ class BlockTransition {
   /// One sample: r = ned_from_body at the sample start, f = corrected specific force, dt.
   void add(const Mat3& r, const Vec3& f, double dt);
   /// Phi for the block; r_end = ned_from_body at the block end.
-  [[nodiscard]] Cov phi(const Mat3& r_end) const;
+  [[nodiscard]] Transition phi(const Mat3& r_end) const;
   [[nodiscard]] double duration_s() const { return t_; }
 
  private:
@@ -73,8 +100,9 @@ template <int M>
 UpdateResult kalman_update(Nominal& x, Cov& P, const Eigen::Matrix<double, M, 1>& r,
                            const Eigen::Matrix<double, M, 15>& H,
                            const Eigen::Matrix<double, M, M>& R, double gate) {
-  const Eigen::Matrix<double, 15, M> PHt = P * H.transpose();
-  const Eigen::Matrix<double, M, M> S = H * PHt + R;
+  // lazyProduct: at these sizes coefficient loops beat Eigen's blocked GEMM.
+  const Eigen::Matrix<double, 15, M> PHt = P.lazyProduct(H.transpose());
+  const Eigen::Matrix<double, M, M> S = H.lazyProduct(PHt) + R;
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   UpdateResult out;
   if (llt.info() != Eigen::Success) return out;
@@ -82,7 +110,7 @@ UpdateResult kalman_update(Nominal& x, Cov& P, const Eigen::Matrix<double, M, 1>
   if (!std::isfinite(out.mahalanobis2) || out.mahalanobis2 > gate) return out;
   const Eigen::Matrix<double, 15, M> K = llt.solve(PHt.transpose()).transpose();
   x = inject(x, K * r);
-  P -= K * PHt.transpose();
+  P -= K.lazyProduct(PHt.transpose());
   P = 0.5 * (P + P.transpose()).eval();
   out.accepted = true;
   return out;

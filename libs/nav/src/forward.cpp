@@ -30,9 +30,7 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
   const std::size_t n = in.t_s.size();
   const auto bs = static_cast<std::size_t>(prm.block_samples);
   ForwardRun out;
-  out.states.resize(n);
-  out.node_of.resize(n);
-  out.nodes.reserve(n / bs + 2);
+  out.nodes.reserve((n - 1) / bs + 2);
 
   Nominal x = in.x0;
   Cov P = in.p0;
@@ -44,18 +42,15 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
   }
   double last_pulse_t = -1e300;
   {
-    Node node0;
+    Node& node0 = out.nodes.emplace_back();
     node0.sample = 0;
     node0.predicted = x;
-    node0.p_pred = P;
+    node0.p_pred = PackedCov(P);
     if (in.pulse[0]) last_pulse_t = in.t_s[0];
     BlockSummary b{0, 0, in.t_s[0] - last_pulse_t <= prm.pulse_hold_s, Vec3::Zero()};
     node0.rest = update_node(in, prm, b, next_gps, in.t_s[0], x, P, out.counts);
     node0.filtered = x;
-    node0.p_filt = P;
-    out.nodes.push_back(node0);
-    out.states[0] = x;
-    out.node_of[0] = 0;
+    node0.p_filt = PackedCov(P);
   }
 
   BlockTransition bt;
@@ -75,28 +70,35 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
       rotation += (w - x.bg).norm() * dt;
       if (in.clipped[i]) ++clipped;
       if (in.pulse[i]) last_pulse_t = in.t_s[i];
-      out.states[i] = x;
-      out.node_of[i] = out.nodes.size() - 1;
     }
-    Node node;
+    Node& node = out.nodes.emplace_back();
     node.sample = last;
     node.phi = bt.phi(x.q.toRotationMatrix());
-    P = node.phi * P * node.phi.transpose() + process_noise(prm, bt.duration_s(), clipped, rotation);
+    P = node.phi.propagate(P, process_noise(prm, bt.duration_s(), clipped, rotation));
     node.predicted = x;
-    node.p_pred = P;
+    node.p_pred = PackedCov(P);
     BlockSummary b{first, last, in.t_s[last] - last_pulse_t <= prm.pulse_hold_s,
                    (x.v - v_start) / std::max(bt.duration_s(), 1e-9)};
     node.rest = update_node(in, prm, b, next_gps, in.t_s[last], x, P, out.counts);
     node.filtered = x;
-    node.p_filt = P;
-    out.states[last] = x;
-    out.node_of[last] = out.nodes.size();
-    out.nodes.push_back(node);
+    node.p_filt = PackedCov(P);
     first = last + 1;
   }
   // Epochs after the last sample: nothing to apply them to.
   for (; next_gps < in.gps.size(); ++next_gps) out.counts.rejected[m_gps_position] += 1;
   return out;
+}
+
+void forward_block_states(const Prepared& in, const ForwardRun& fwd, std::size_t k, std::vector<Nominal>& out) {
+  const std::size_t a = fwd.nodes[k - 1].sample, b = fwd.nodes[k].sample;
+  out.clear();
+  Nominal x = fwd.nodes[k - 1].filtered;
+  for (std::size_t i = a + 1; i < b; ++i) {
+    integrate(x, 0.5 * (in.gyro[i - 1] + in.gyro[i]), 0.5 * (in.accel[i - 1] + in.accel[i]),
+              in.t_s[i] - in.t_s[i - 1], in.earth);
+    out.push_back(x);
+  }
+  out.push_back(fwd.nodes[k].filtered);
 }
 
 }  // namespace bbx::nav::detail

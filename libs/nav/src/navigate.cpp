@@ -76,19 +76,32 @@ NavResult navigate(const NavInput& input, const NavParams& params) {
   const SmoothedRun sm = run_smoother(s.prepared, fwd);
 
   NavResult r;
-  const std::size_t n = s.prepared.t_s.size();
-  r.forward.reserve(n);
+  const std::size_t n = s.prepared.t_s.size(), nodes = fwd.nodes.size();
+  if (params.forward_samples) r.forward.reserve(n);
   r.smoothed.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = fwd.node_of[i];
-    const Node& node = fwd.nodes[k];
-    r.forward.push_back(make_sample(s, i, fwd.states[i], node.p_filt, node.rest));
-    // Smoothed covariance: the nearer of the two nodes around the sample.
-    std::size_t ks = k;
-    if (k + 1 < fwd.nodes.size() && fwd.nodes[k].sample != i &&
-        fwd.nodes[k + 1].sample - i < i - fwd.nodes[k].sample)
-      ks = k + 1;
-    r.smoothed.push_back(make_sample(s, i, sm.states[i], sm.p_nodes[ks], fwd.nodes[ks].rest));
+  // Node covariances are unpacked once per block: the one before the block and the one at its end.
+  Cov pf_prev = fwd.nodes[0].p_filt.unpack(), ps_prev = sm.p_nodes[0].unpack();
+  if (params.forward_samples) r.forward.push_back(make_sample(s, 0, fwd.nodes[0].filtered, pf_prev, fwd.nodes[0].rest));
+  r.smoothed.push_back(make_sample(s, 0, sm.nodes[0], ps_prev, fwd.nodes[0].rest));
+  std::vector<Nominal> states;
+  states.reserve(static_cast<std::size_t>(params.block_samples));
+  for (std::size_t k = 1; k < nodes; ++k) {
+    const std::size_t a = fwd.nodes[k - 1].sample, b = fwd.nodes[k].sample;
+    const Cov pf = fwd.nodes[k].p_filt.unpack(), ps = sm.p_nodes[k].unpack();
+    if (params.forward_samples) {
+      // The filter's covariance is the previous node's until the update at this node.
+      forward_block_states(s.prepared, fwd, k, states);
+      for (std::size_t i = a + 1; i <= b; ++i)
+        r.forward.push_back(make_sample(s, i, states[i - a - 1], i == b ? pf : pf_prev, fwd.nodes[i == b ? k : k - 1].rest));
+    }
+    // Smoothed covariance: the nearer of the two nodes around the sample (ties: the earlier).
+    smoothed_block_states(s.prepared, fwd, sm, k, states);
+    for (std::size_t i = a + 1; i <= b; ++i) {
+      const bool later = b - i < i - a;
+      r.smoothed.push_back(make_sample(s, i, states[i - a - 1], later ? ps : ps_prev, fwd.nodes[later ? k : k - 1].rest));
+    }
+    pf_prev = pf;
+    ps_prev = ps;
   }
   if (s.frame) {
     r.has_origin = true;

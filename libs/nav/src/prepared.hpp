@@ -39,10 +39,12 @@ struct Prepared {
   Cov p0 = Cov::Identity();
 };
 
+/// What the smoother needs of one covariance step, and what the outputs need of the filter.
 struct Node {
   std::size_t sample = 0;   ///< IMU sample index of the node
   Nominal predicted, filtered;
-  Cov p_pred = Cov::Zero(), p_filt = Cov::Zero(), phi = Cov::Identity();  ///< phi: previous -> this
+  PackedCov p_pred, p_filt;
+  Transition phi;           ///< previous node -> this one (identity for node 0)
   bool rest = false;
 };
 
@@ -50,22 +52,30 @@ struct Counts {
   std::array<std::size_t, m_count> accepted{}, rejected{};
 };
 
+/// The forward filter at its nodes (one per block); the samples between nodes are re-integrated
+/// on demand (block_states), so no per-sample state is stored.
 struct ForwardRun {
   std::vector<Node> nodes;
-  std::vector<Nominal> states;       ///< per sample (after the node's updates at node samples)
-  std::vector<std::size_t> node_of;  ///< per sample: node whose P_filt describes it
   Counts counts;
 };
 
 [[nodiscard]] ForwardRun run_forward(const Prepared& in, const NavParams& params);
 
-/// Smoothed nominal state per sample plus the smoothed covariance per node.
+/// Smoothed nominal state and covariance per node.
 struct SmoothedRun {
-  std::vector<Nominal> states;
-  std::vector<Cov> p_nodes;
+  std::vector<Nominal> nodes;
+  std::vector<PackedCov> p_nodes;
   std::size_t fallbacks = 0;
 };
 [[nodiscard]] SmoothedRun run_smoother(const Prepared& in, const ForwardRun& fwd);
+
+/// States of the samples of block k (nodes[k-1].sample + 1 .. nodes[k].sample, k >= 1) into out:
+/// re-integrated from the previous node as the forward pass did, ending at the node's filtered
+/// state (forward), or from the smoothed node with the mismatch at node k spread linearly over
+/// the block (smoothed, docs/nav.md "Smoother").
+void forward_block_states(const Prepared& in, const ForwardRun& fwd, std::size_t k, std::vector<Nominal>& out);
+void smoothed_block_states(const Prepared& in, const ForwardRun& fwd, const SmoothedRun& sm, std::size_t k,
+                           std::vector<Nominal>& out);
 
 /// Measurement updates at one node (measurements.cpp). `block` = samples since the last node.
 struct BlockSummary {

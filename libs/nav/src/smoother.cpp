@@ -9,47 +9,50 @@
 
 namespace bbx::nav::detail {
 
-SmoothedRun run_smoother(const Prepared& in, const ForwardRun& fwd) {
+SmoothedRun run_smoother(const Prepared&, const ForwardRun& fwd) {
   const std::size_t m = fwd.nodes.size();
   SmoothedRun out;
-  std::vector<Nominal> xs(m);
+  out.nodes.resize(m);
   out.p_nodes.resize(m);
-  xs[m - 1] = fwd.nodes[m - 1].filtered;
+  out.nodes[m - 1] = fwd.nodes[m - 1].filtered;
   out.p_nodes[m - 1] = fwd.nodes[m - 1].p_filt;
+  Cov p_next = fwd.nodes[m - 1].p_filt.unpack();  // P_k+1|N
   for (std::size_t k = m - 1; k-- > 0;) {
     const Node& cur = fwd.nodes[k];
     const Node& nxt = fwd.nodes[k + 1];
-    const Eigen::LDLT<Cov> ldlt(nxt.p_pred);
+    const Cov p_filt = cur.p_filt.unpack(), p_pred = nxt.p_pred.unpack();
+    const Eigen::LDLT<Cov> ldlt(p_pred);
     if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) {
       ++out.fallbacks;
-      xs[k] = cur.filtered;
+      out.nodes[k] = cur.filtered;
       out.p_nodes[k] = cur.p_filt;
+      p_next = p_filt;
       continue;
     }
-    const Cov C = ldlt.solve(nxt.phi * cur.p_filt).transpose();
-    xs[k] = inject(cur.filtered, C * difference(xs[k + 1], nxt.predicted));
-    Cov p = cur.p_filt + C * (out.p_nodes[k + 1] - nxt.p_pred) * C.transpose();
-    out.p_nodes[k] = 0.5 * (p + p.transpose());
-  }
-
-  out.states.resize(in.t_s.size());
-  out.states[0] = xs[0];
-  std::vector<Nominal> seg;
-  for (std::size_t k = 0; k + 1 < m; ++k) {
-    const std::size_t a = fwd.nodes[k].sample, b = fwd.nodes[k + 1].sample;
-    Nominal x = xs[k];
-    seg.clear();
-    for (std::size_t i = a + 1; i <= b; ++i) {
-      integrate(x, 0.5 * (in.gyro[i - 1] + in.gyro[i]), 0.5 * (in.accel[i - 1] + in.accel[i]),
-                in.t_s[i] - in.t_s[i - 1], in.earth);
-      seg.push_back(x);
-    }
-    const Err d = difference(xs[k + 1], x);
-    const double len = static_cast<double>(b - a);
-    for (std::size_t i = a + 1; i <= b; ++i)
-      out.states[i] = inject(seg[i - a - 1], d * (static_cast<double>(i - a) / len));
+    // Phi P_k|k = (P_k|k Phi')' by symmetry, so C' = P_k+1|k^-1 (Phi P_k|k).
+    const Cov C = ldlt.solve(nxt.phi.apply(p_filt)).transpose();
+    out.nodes[k] = inject(cur.filtered, C * difference(out.nodes[k + 1], nxt.predicted));
+    // lazyProduct: coefficient loops beat Eigen's blocked GEMM at 15 x 15.
+    const Cov p = p_filt + C.lazyProduct(Cov((p_next - p_pred).lazyProduct(C.transpose())));
+    p_next = 0.5 * (p + p.transpose());
+    out.p_nodes[k] = PackedCov(p_next);
   }
   return out;
+}
+
+void smoothed_block_states(const Prepared& in, const ForwardRun& fwd, const SmoothedRun& sm, std::size_t k,
+                           std::vector<Nominal>& out) {
+  const std::size_t a = fwd.nodes[k - 1].sample, b = fwd.nodes[k].sample;
+  out.clear();
+  Nominal x = sm.nodes[k - 1];
+  for (std::size_t i = a + 1; i <= b; ++i) {
+    integrate(x, 0.5 * (in.gyro[i - 1] + in.gyro[i]), 0.5 * (in.accel[i - 1] + in.accel[i]),
+              in.t_s[i] - in.t_s[i - 1], in.earth);
+    out.push_back(x);
+  }
+  const Err d = difference(sm.nodes[k], x);
+  const double len = static_cast<double>(b - a);
+  for (std::size_t i = a + 1; i <= b; ++i) out[i - a - 1] = inject(out[i - a - 1], d * (static_cast<double>(i - a) / len));
 }
 
 }  // namespace bbx::nav::detail

@@ -64,7 +64,7 @@ struct MeasurementCount {
 };
 
 struct NavResult {
-  std::vector<NavSample> forward;   ///< filter alone, per sample
+  std::vector<NavSample> forward;   ///< filter alone, per sample (NavParams::forward_samples; else empty)
   std::vector<NavSample> smoothed;  ///< RTS smoother, per sample
   double origin_lat_deg = 0.0, origin_lon_deg = 0.0, origin_alt_m = 0.0;
   bool has_origin = false;  ///< false: no valid GPS fix; lat/lon/alt are then not meaningful

@@ -21,6 +21,9 @@ struct NavParams {
   /// fits the bias only): adds (k |rotation of the block|)^2 to the attitude variance; 0..0.1.
   double gyro_scale_uncertainty = 0.01;
   bool earth_rotation = true;                 ///< gyros sense the Earth rate (a simulator may not)
+  /// Also fill NavResult::forward (the filter alone, per sample, for comparisons; 0.4 kB per
+  /// sample). Off: only NavResult::smoothed, which is what bbx-nav and bbx-event use.
+  bool forward_samples = false;
 
   // Initial uncertainty (1 sigma).
   double initial_tilt_sigma_deg = 1.0;  ///< beyond the part explained by the accel bias
