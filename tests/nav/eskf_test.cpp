@@ -21,7 +21,7 @@ Mat3 random3(std::mt19937& g) {
 Cov random_spd(std::mt19937& g) {
   std::normal_distribution<double> n(0.0, 1.0);
   Cov a;
-  for (int i = 0; i < 225; ++i) a(i) = n(g);
+  for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = n(g);
   const Cov s = a * a.transpose() + Cov::Identity();
   return 0.5 * (s + s.transpose());  // exactly symmetric
 }
@@ -34,11 +34,13 @@ TEST(Transition, BlockProductsEqualDense) {
     F.vt = random3(g); F.vbg = random3(g); F.vba = random3(g);
     F.pt = random3(g); F.pbg = random3(g); F.pba = random3(g);
     F.pv = 0.1 * (trial + 1);
+    F.gps_decay = 1.0 - 0.01 * trial;
     const Cov D = F.dense();
     // The dense form has exactly the documented sparsity: identity where no block is stored.
     EXPECT_EQ((D.block<3, 3>(3, 3) - Mat3::Identity()).norm(), 0.0);
     EXPECT_EQ((D.block<3, 3>(6, 3) - Mat3::Identity() * F.pv).norm(), 0.0);
-    EXPECT_EQ((D.block<6, 15>(9, 0) - Cov::Identity().block<6, 15>(9, 0)).norm(), 0.0);
+    EXPECT_EQ((D.block<6, 18>(9, 0) - Cov::Identity().block<6, 18>(9, 0)).norm(), 0.0);
+    EXPECT_EQ((D.block<3, 18>(15, 0) - Cov::Identity().block<3, 18>(15, 0) * F.gps_decay).norm(), 0.0);
     const double zeros = D.block(0, 3, 3, 6).norm() + D.block(0, 12, 3, 3).norm() + D.block(3, 6, 3, 3).norm();
     EXPECT_EQ(zeros, 0.0);
     const Cov P = random_spd(g), Q = random_spd(g);

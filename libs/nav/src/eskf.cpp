@@ -30,6 +30,7 @@ Nominal inject(const Nominal& x, const Err& dx) {
   y.p += dx.segment<3>(ip);
   y.bg += dx.segment<3>(ibg);
   y.ba += dx.segment<3>(iba);
+  y.gps_err += dx.segment<3>(igps);
   return y;
 }
 
@@ -40,6 +41,7 @@ Err difference(const Nominal& a, const Nominal& b) {
   d.segment<3>(ip) = a.p - b.p;
   d.segment<3>(ibg) = a.bg - b.bg;
   d.segment<3>(iba) = a.ba - b.ba;
+  d.segment<3>(igps) = a.gps_err - b.gps_err;
   return d;
 }
 
@@ -72,14 +74,15 @@ Transition BlockTransition::phi(const Mat3& r_end) const {
 
 Cov Transition::apply(const Cov& M) const {
   const auto a = M.middleRows<3>(ia), v = M.middleRows<3>(iv), p = M.middleRows<3>(ip);
-  const auto bg = M.middleRows<3>(ibg), ba = M.middleRows<3>(iba);
-  // lazyProduct: coefficient-wise loops; Eigen's blocked GEMM costs more at 3 x 3 x 15.
+  const auto bg = M.middleRows<3>(ibg), ba = M.middleRows<3>(iba), g = M.middleRows<3>(igps);
+  // lazyProduct: coefficient-wise loops; Eigen's blocked GEMM costs more at 3 x 3 x 18.
   Cov out;
   out.middleRows<3>(ia) = tt.lazyProduct(a) + tbg.lazyProduct(bg);
   out.middleRows<3>(iv) = vt.lazyProduct(a) + v + vbg.lazyProduct(bg) + vba.lazyProduct(ba);
   out.middleRows<3>(ip) = pt.lazyProduct(a) + pv * v + p + pbg.lazyProduct(bg) + pba.lazyProduct(ba);
   out.middleRows<3>(ibg) = bg;
   out.middleRows<3>(iba) = ba;
+  out.middleRows<3>(igps) = gps_decay * g;
   return out;
 }
 
@@ -98,19 +101,20 @@ Cov Transition::dense() const {
   F.block<3, 3>(ip, ia) = pt;
   F.block<3, 3>(ip, ibg) = pbg;
   F.block<3, 3>(ip, iba) = pba;
+  F.block<3, 3>(igps, igps) = Mat3::Identity() * gps_decay;
   return F;
 }
 
 PackedCov::PackedCov(const Cov& P) {
   std::size_t k = 0;
-  for (int c = 0; c < 15; ++c)
+  for (int c = 0; c < n_err; ++c)
     for (int r = 0; r <= c; ++r) upper_[k++] = P(r, c);
 }
 
 Cov PackedCov::unpack() const {
   Cov P;
   std::size_t k = 0;
-  for (int c = 0; c < 15; ++c)
+  for (int c = 0; c < n_err; ++c)
     for (int r = 0; r <= c; ++r) P(r, c) = P(c, r) = upper_[k++];
   return P;
 }

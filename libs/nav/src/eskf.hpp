@@ -12,15 +12,19 @@ namespace bbx::nav::detail {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
-using Err = Eigen::Matrix<double, 15, 1>;
-using Cov = Eigen::Matrix<double, 15, 15>;
-
-/// Error-state layout: attitude (local, rad), velocity NED, position NED, gyro bias, accel bias.
-enum : int { ia = 0, iv = 3, ip = 6, ibg = 9, iba = 12 };
+/// Error-state size and layout: attitude (local, rad), velocity NED, position NED, gyro bias,
+/// accel bias, GPS receiver position error NED (first-order Gauss-Markov, docs/nav.md "State").
+inline constexpr int n_err = 18;
+using Err = Eigen::Matrix<double, n_err, 1>;
+using Cov = Eigen::Matrix<double, n_err, n_err>;
+enum : int { ia = 0, iv = 3, ip = 6, ibg = 9, iba = 12, igps = 15 };
+template <int M>
+using Jacobian = Eigen::Matrix<double, M, n_err>;
 
 struct Nominal {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< ned_from_body
   Vec3 v = Vec3::Zero(), p = Vec3::Zero(), bg = Vec3::Zero(), ba = Vec3::Zero();
+  Vec3 gps_err = Vec3::Zero();  ///< receiver position error (NED, m): fix = p + gps_err + noise
 };
 
 [[nodiscard]] Mat3 skew(const Vec3& w);
@@ -44,15 +48,17 @@ struct Transition {
   Mat3 vt = Mat3::Zero(), vbg = Mat3::Zero(), vba = Mat3::Zero();     // velocity row (Phi_vv = I)
   Mat3 pt = Mat3::Zero(), pbg = Mat3::Zero(), pba = Mat3::Zero();     // position row (Phi_pp = I)
   double pv = 0.0;                                                    // Phi_pv = T I
-  /// Phi M, block by block (81 of Phi's 225 entries are non-trivial).
+  double gps_decay = 1.0;  // Phi_gg = exp(-T / tau) I (Gauss-Markov GPS error)
+  /// Phi M, block by block (Phi is the identity outside the attitude, velocity, position rows
+  /// and the GPS-error diagonal).
   [[nodiscard]] Cov apply(const Cov& M) const;
   /// P <- Phi P Phi' + Q (Groves2013 sec. 3.2.2), computed as Phi (Phi P)' for symmetric P.
   [[nodiscard]] Cov propagate(const Cov& P, const Cov& Q) const;
   [[nodiscard]] Cov dense() const;
 };
 
-/// A symmetric 15 x 15 matrix stored as its upper triangle (120 of 225 entries): the forward pass
-/// keeps two covariances per node for the smoother.
+/// A symmetric n_err x n_err matrix stored as its upper triangle: the forward pass keeps two
+/// covariances per node for the smoother.
 class PackedCov {
  public:
   PackedCov() = default;
@@ -60,7 +66,7 @@ class PackedCov {
   [[nodiscard]] Cov unpack() const;
 
  private:
-  std::array<double, 120> upper_{};
+  std::array<double, n_err * (n_err + 1) / 2> upper_{};
 };
 
 /// Accumulates one block's transition matrix from the per-sample rotation and specific force
@@ -98,17 +104,17 @@ struct UpdateResult {
 /// On acceptance the correction is injected into x and P <- (I - K H) P (symmetrised).
 template <int M>
 UpdateResult kalman_update(Nominal& x, Cov& P, const Eigen::Matrix<double, M, 1>& r,
-                           const Eigen::Matrix<double, M, 15>& H,
+                           const Jacobian<M>& H,
                            const Eigen::Matrix<double, M, M>& R, double gate) {
   // lazyProduct: at these sizes coefficient loops beat Eigen's blocked GEMM.
-  const Eigen::Matrix<double, 15, M> PHt = P.lazyProduct(H.transpose());
+  const Eigen::Matrix<double, n_err, M> PHt = P.lazyProduct(H.transpose());
   const Eigen::Matrix<double, M, M> S = H.lazyProduct(PHt) + R;
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   UpdateResult out;
   if (llt.info() != Eigen::Success) return out;
   out.mahalanobis2 = r.dot(llt.solve(r));
   if (!std::isfinite(out.mahalanobis2) || out.mahalanobis2 > gate) return out;
-  const Eigen::Matrix<double, 15, M> K = llt.solve(PHt.transpose()).transpose();
+  const Eigen::Matrix<double, n_err, M> K = llt.solve(PHt.transpose()).transpose();
   x = inject(x, K * r);
   P -= K.lazyProduct(PHt.transpose());
   P = 0.5 * (P + P.transpose()).eval();

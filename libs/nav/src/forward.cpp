@@ -8,7 +8,12 @@
 namespace bbx::nav::detail {
 namespace {
 
-Cov process_noise(const NavParams& prm, double T, std::size_t clipped, double rotation_rad) {
+// exp(-T / tau) of the Gauss-Markov receiver error; 0 when it is not modelled (tau = 0).
+double gps_decay(const NavParams& prm, double T) {
+  return prm.gps_error_correlation_s > 0.0 ? std::exp(-T / prm.gps_error_correlation_s) : 0.0;
+}
+
+Cov process_noise(const Prepared& in, const NavParams& prm, double T, std::size_t clipped, double rotation_rad) {
   Cov Q = Cov::Zero();
   const double sg2 = prm.gyro_noise_rads_rthz * prm.gyro_noise_rads_rthz;
   const double sa2 = prm.accel_noise_mps2_rthz * prm.accel_noise_mps2_rthz;
@@ -21,6 +26,11 @@ Cov process_noise(const NavParams& prm, double T, std::size_t clipped, double ro
     Q(ibg + k, ibg + k) = prm.gyro_bias_walk_rads_rts * prm.gyro_bias_walk_rads_rts * T;
     Q(iba + k, iba + k) = prm.accel_bias_walk_mps2_rts * prm.accel_bias_walk_mps2_rts * T;
   }
+  // First-order Gauss-Markov: Q = sigma^2 (1 - exp(-2T/tau)) keeps the variance at sigma^2
+  // (BrownHwang2012 sec. 2.9; the error as a state: Petovello2009).
+  const double d = gps_decay(prm, T), sh = in.gps_error_sigma_h_m, sv = in.gps_error_sigma_v_m;
+  Q(igps, igps) = Q(igps + 1, igps + 1) = sh * sh * (1.0 - d * d);
+  Q(igps + 2, igps + 2) = sv * sv * (1.0 - d * d);
   return Q;
 }
 
@@ -74,7 +84,9 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
     Node& node = out.nodes.emplace_back();
     node.sample = last;
     node.phi = bt.phi(x.q.toRotationMatrix());
-    P = node.phi.propagate(P, process_noise(prm, bt.duration_s(), clipped, rotation));
+    node.phi.gps_decay = gps_decay(prm, bt.duration_s());
+    x.gps_err *= node.phi.gps_decay;
+    P = node.phi.propagate(P, process_noise(in, prm, bt.duration_s(), clipped, rotation));
     node.predicted = x;
     node.p_pred = PackedCov(P);
     BlockSummary b{first, last, in.t_s[last] - last_pulse_t <= prm.pulse_hold_s,

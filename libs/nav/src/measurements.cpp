@@ -34,28 +34,34 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
     }
     c.accepted[m_gps_invalid] += 1;
     const double dt = t_node - e.t_epoch_s;
-    {  // horizontal position
-      const double sh = std::max(prm.gps_min_position_sigma_m, f.hdop.value_or(3.0) * prm.gps_uere_m);
-      Eigen::Matrix<double, 2, 15> H = Eigen::Matrix<double, 2, 15>::Zero();
+    // With the Gauss-Markov receiver error in the state (gps_error_correlation_s > 0) only the
+    // uncorrelated part is measurement noise; without it, the whole HDOP x UERE.
+    const bool gm = prm.gps_error_correlation_s > 0.0;
+    {  // horizontal position: h = p - v dt + gps_err
+      const double sh = gm ? prm.gps_white_sigma_m
+                           : std::max(prm.gps_min_position_sigma_m, f.hdop.value_or(3.0) * prm.gps_uere_m);
+      Jacobian<2> H = Jacobian<2>::Zero();
       H.block<2, 2>(0, ip) = Eigen::Matrix2d::Identity();
       H.block<2, 2>(0, iv) = -dt * Eigen::Matrix2d::Identity();
-      const Eigen::Vector2d r = e.ned_m->head<2>() - (x.p - x.v * dt).head<2>();
+      H.block<2, 2>(0, igps) = Eigen::Matrix2d::Identity();
+      const Eigen::Vector2d r = e.ned_m->head<2>() - (x.p - x.v * dt + x.gps_err).head<2>();
       count<2>(c, m_gps_position, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sh * sh, prm.gps_gate_chi2));
     }
     {  // altitude (stored from an earlier epoch by firmware 1: gps_altitude_lag_s)
       const double dta = dt + (f.epoch_coherent ? 0.0 : prm.gps_altitude_lag_s);
-      const double sv = std::max(prm.gps_min_position_sigma_m,
-                                 f.vdop.value_or(2.0 * f.hdop.value_or(3.0)) * prm.gps_uere_m);
-      Eigen::Matrix<double, 1, 15> H = Eigen::Matrix<double, 1, 15>::Zero();
+      const double sv = gm ? prm.gps_white_sigma_m
+                           : std::max(prm.gps_min_position_sigma_m, f.vdop.value_or(2.0 * f.hdop.value_or(3.0)) * prm.gps_uere_m);
+      Jacobian<1> H = Jacobian<1>::Zero();
       H(0, ip + 2) = 1.0;
       H(0, iv + 2) = -dta;
-      Eigen::Matrix<double, 1, 1> r(e.ned_m->z() - (x.p.z() - x.v.z() * dta));
+      H(0, igps + 2) = 1.0;
+      Eigen::Matrix<double, 1, 1> r(e.ned_m->z() - (x.p.z() - x.v.z() * dta + x.gps_err.z()));
       count<1>(c, m_gps_altitude, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(sv * sv), prm.gps_gate_chi2));
     }
     if (f.speed_mps && f.course_deg) {  // horizontal velocity from speed and course
       const double s = *f.speed_mps, crs = *f.course_deg * rad;
       const double sig = std::max(prm.gps_velocity_sigma_mps, s < 1.0 ? 1.0 - s + prm.gps_velocity_sigma_mps : 0.0);
-      Eigen::Matrix<double, 2, 15> H = Eigen::Matrix<double, 2, 15>::Zero();
+      Jacobian<2> H = Jacobian<2>::Zero();
       H.block<2, 2>(0, iv) = Eigen::Matrix2d::Identity();
       const Eigen::Vector2d z(s * std::cos(crs), s * std::sin(crs));
       const Eigen::Vector2d r = z - (x.v - blk.accel_ned_mps2 * dt).head<2>();
@@ -85,7 +91,7 @@ bool detect_rest(const Prepared& in, const NavParams& prm, const BlockSummary& b
 void rest_updates(const Prepared& in, const NavParams& prm, const BlockSummary& blk, Nominal& x,
                   Cov& P, Counts& c) {
   {
-    Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
+    Jacobian<3> H = Jacobian<3>::Zero();
     H.block<3, 3>(0, iv) = Mat3::Identity();
     const Vec3 r = -x.v;
     const double s2 = prm.zupt_sigma_mps * prm.zupt_sigma_mps;
@@ -95,7 +101,7 @@ void rest_updates(const Prepared& in, const NavParams& prm, const BlockSummary& 
   for (std::size_t i = blk.first; i <= blk.last; ++i) w += in.gyro[i];
   w /= static_cast<double>(blk.last - blk.first + 1);
   const Vec3 earth_body = x.q.toRotationMatrix().transpose() * in.earth.rate_ned_rads;
-  Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
+  Jacobian<3> H = Jacobian<3>::Zero();
   H.block<3, 3>(0, ibg) = Mat3::Identity();
   const Vec3 r = w - earth_body - x.bg;
   const double s2 = prm.zaru_sigma_rads * prm.zaru_sigma_rads;
@@ -119,7 +125,7 @@ void nhc_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
   const Mat3 rt = x.q.toRotationMatrix().transpose();
   const Vec3 vb = rt * x.v;
   const Mat3 h_theta = skew(vb);
-  Eigen::Matrix<double, 2, 15> H = Eigen::Matrix<double, 2, 15>::Zero();
+  Jacobian<2> H = Jacobian<2>::Zero();
   H.block<2, 3>(0, ia) = h_theta.bottomRows<2>();
   H.block<2, 3>(0, iv) = rt.bottomRows<2>();
   const Eigen::Vector2d r = -vb.tail<2>();
@@ -157,7 +163,7 @@ void mag_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
   const double psi_err = wrap_pi(std::atan2(ref.y(), ref.x()) - std::atan2(m_ned.y(), m_ned.x()));
   const double h2 = m_ned.head<2>().squaredNorm();
   const Eigen::RowVector3d grad(-m_ned.y() / h2, m_ned.x() / h2, 0.0);
-  Eigen::Matrix<double, 1, 15> H = Eigen::Matrix<double, 1, 15>::Zero();
+  Jacobian<1> H = Jacobian<1>::Zero();
   H.block<1, 3>(0, ia) = -grad * R * skew(m);
   const double s = prm.mag_heading_sigma_deg * rad;
   Eigen::Matrix<double, 1, 1> r(psi_err);

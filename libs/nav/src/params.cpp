@@ -29,6 +29,8 @@ std::vector<std::string> NavParams::validate() const {
   if (gps_latency_s) check(e, "gps_latency_s", *gps_latency_s, 0.0, 1.0);
   check(e, "gps_uere_m", gps_uere_m, 0.01, 100.0);
   check(e, "gps_min_position_sigma_m", gps_min_position_sigma_m, 0.0, 100.0);
+  check(e, "gps_error_correlation_s", gps_error_correlation_s, 0.0, 3600.0);
+  check(e, "gps_white_sigma_m", gps_white_sigma_m, 0.01, 100.0);
   check(e, "gps_velocity_sigma_mps", gps_velocity_sigma_mps, 1e-3, 10.0);
   check(e, "gps_min_satellites", gps_min_satellites, 0, 40);
   check(e, "gps_max_hdop", gps_max_hdop, 0.5, 99.0);

@@ -35,6 +35,8 @@ struct Prepared {
   Earth earth;
   std::vector<GpsEpoch> gps;  ///< sorted by t_epoch_s
   std::optional<Vec3> field_ned_uT;  ///< reference field (true-north NED) for the mag gates
+  /// Steady-state sigma of the Gauss-Markov receiver error per axis (m): horizontal, vertical.
+  double gps_error_sigma_h_m = 0.0, gps_error_sigma_v_m = 0.0;
   Nominal x0;
   Cov p0 = Cov::Identity();
 };

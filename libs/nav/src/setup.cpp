@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -33,6 +34,28 @@ void check_input(const NavInput& in) {
 bool raw_clipped(const imu::RawTriple& r, double fraction) {
   const double lim = fraction * 32767.0;
   return std::any_of(r.xyz.begin(), r.xyz.end(), [&](std::int16_t v) { return std::abs(static_cast<double>(v)) >= lim; });
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// Steady-state sigma of the correlated receiver error: median DOP of the usable fixes x UERE
+// (HDOP 3 and VDOP 2 HDOP when the receiver gives none, as for the white model), at least the floor.
+void gps_error_sigmas(Prepared& p, const NavParams& prm) {
+  if (prm.gps_error_correlation_s <= 0.0) return;  // white model: no error state
+  std::vector<double> h, v;
+  for (const auto& e : p.gps) {
+    if (!e.fix.valid || !e.ned_m) continue;
+    h.push_back(e.fix.hdop.value_or(3.0));
+    v.push_back(e.fix.vdop.value_or(2.0 * e.fix.hdop.value_or(3.0)));
+  }
+  if (h.empty()) return;
+  p.gps_error_sigma_h_m = std::max(prm.gps_min_position_sigma_m, median(h) * prm.gps_uere_m);
+  p.gps_error_sigma_v_m = std::max(prm.gps_min_position_sigma_m, median(v) * prm.gps_uere_m);
 }
 
 }  // namespace
@@ -120,6 +143,7 @@ Setup prepare(const NavInput& input, const NavParams& prm) {
     const double span = p.gps.back().t_epoch_s - p.gps.front().t_epoch_s;
     if (span > 0) s.gps_rate_hz = static_cast<double>(p.gps.size() - 1) / span;
   }
+  gps_error_sigmas(p, prm);
   initial_state(s, prm);
   return s;
 }

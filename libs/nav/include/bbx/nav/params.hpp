@@ -39,6 +39,13 @@ struct NavParams {
   std::optional<double> gps_latency_s;
   double gps_uere_m = 1.7;              ///< horizontal sigma = HDOP x this; vertical = VDOP x this
   double gps_min_position_sigma_m = 1.0;
+  /// The receiver's position error is time-correlated (atmosphere, ephemeris, multipath): it is a
+  /// first-order Gauss-Markov state with this correlation time (s, 0..3600) and steady-state sigma
+  /// median(HDOP or VDOP) x gps_uere_m. 0 = white (every fix independent, sigma HDOP x UERE):
+  /// a correlated error then passes for IMU information and the sigmas are too small.
+  double gps_error_correlation_s = 30.0;
+  /// Uncorrelated part of each fix's position error per axis with the Gauss-Markov model (m).
+  double gps_white_sigma_m = 0.3;
   double gps_velocity_sigma_mps = 0.15; ///< per horizontal axis
   int gps_min_satellites = 4;
   double gps_max_hdop = 10.0;
