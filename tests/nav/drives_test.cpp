@@ -37,6 +37,17 @@ TEST_P(Drives, AccuracyAgainstTruth) {
   // averaged away inside one drive, so the bound is 3 m or the fixes' own RMS if that is larger.
   const double gps_rms = navtest::gps_position_rms_m(d);
   EXPECT_LE(s.position_rms_m, std::max(3.0, gps_rms));
+  // Acceptance 3: attitude NEES against the simulator's truth, chi-square bounds. The drive's
+  // mean NEES, taking the attitude error as independent once per second (K samples of 3 degrees
+  // of freedom), must lie below the 97.5 % point of chi2(3K) / K; and per sample, the NEES must
+  // stay below the 95 % point of chi2(3) (7.815) at least 95 % of the time.
+  const double k_indep = std::max(1.0, std::floor(s.window_s));
+  const double nees_hi = navtest::chi2_quantile(3.0 * k_indep, 1.959964) / k_indep;
+  const double nees_lo = navtest::chi2_quantile(3.0 * k_indep, -1.959964) / k_indep;
+  std::cout << "NEES mean " << s.nees_mean << " (two-sided 95 % bounds " << nees_lo << " .. " << nees_hi
+            << "), " << 100.0 * s.nees_inside_95 << " % of samples <= chi2(3, 0.95)\n";
+  EXPECT_LE(s.nees_mean, nees_hi) << "smoothed attitude covariance too small for its errors";
+  EXPECT_GE(s.nees_inside_95, 0.95);
   // Acceptance 2: the smoother's speed beats the forward filter's.
   EXPECT_LE(s.speed_rms_kmh, f.speed_rms_kmh);
   // Biases against the simulator's truth (calibration removed the constant part; what remains is

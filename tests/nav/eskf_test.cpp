@@ -30,7 +30,7 @@ TEST(Transition, BlockProductsEqualDense) {
   std::mt19937 g(7);
   for (int trial = 0; trial < 20; ++trial) {
     bbx::nav::detail::Transition F;
-    F.tt = random3(g); F.tbg = random3(g);
+    F.tt = random3(g); F.tbg = random3(g); F.tkz = random3(g); F.vkz = random3(g); F.pkz = random3(g);
     F.vt = random3(g); F.vbg = random3(g); F.vba = random3(g);
     F.pt = random3(g); F.pbg = random3(g); F.pba = random3(g);
     F.pv = 0.1 * (trial + 1);
@@ -39,9 +39,10 @@ TEST(Transition, BlockProductsEqualDense) {
     // The dense form has exactly the documented sparsity: identity where no block is stored.
     EXPECT_EQ((D.block<3, 3>(3, 3) - Mat3::Identity()).norm(), 0.0);
     EXPECT_EQ((D.block<3, 3>(6, 3) - Mat3::Identity() * F.pv).norm(), 0.0);
-    EXPECT_EQ((D.block<6, 18>(9, 0) - Cov::Identity().block<6, 18>(9, 0)).norm(), 0.0);
-    EXPECT_EQ((D.block<3, 18>(15, 0) - Cov::Identity().block<3, 18>(15, 0) * F.gps_decay).norm(), 0.0);
-    const double zeros = D.block(0, 3, 3, 6).norm() + D.block(0, 12, 3, 3).norm() + D.block(3, 6, 3, 3).norm();
+    EXPECT_EQ((D.block<6, 21>(9, 0) - Cov::Identity().block<6, 21>(9, 0)).norm(), 0.0);
+    EXPECT_EQ((D.block<3, 21>(15, 0) - Cov::Identity().block<3, 21>(15, 0) * F.gps_decay).norm(), 0.0);
+    EXPECT_EQ((D.block<3, 21>(18, 0) - Cov::Identity().block<3, 21>(18, 0)).norm(), 0.0);
+    const double zeros = D.block(0, 3, 3, 6).norm() + D.block(0, 12, 3, 6).norm() + D.block(3, 15, 6, 3).norm() + D.block(3, 6, 3, 3).norm();
     EXPECT_EQ(zeros, 0.0);
     const Cov P = random_spd(g), Q = random_spd(g);
     const Cov M = random_spd(g) - Cov::Identity() * 3.0;  // not symmetric-positive: apply is general

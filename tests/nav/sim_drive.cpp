@@ -117,7 +117,7 @@ Metrics compare(const Drive& d, const std::vector<bbx::nav::NavSample>& est, dou
   Metrics m;
   const auto& g = d.scenario.gps;
   const bbx::nav::LocalFrame truth_frame(g.origin_lat_deg, g.origin_lon_deg, g.origin_alt_m);
-  double r2 = 0, p2 = 0, h2 = 0, s2 = 0, x2 = 0, nees = 0;
+  double r2 = 0, p2 = 0, h2 = 0, s2 = 0, x2 = 0, nees = 0, t_first = -1, t_last = 0;
   std::size_t n = 0, inside = 0;
   for (std::size_t i = 0; i < est.size(); ++i) {
     const auto& t = d.sim.truth[i];
@@ -139,6 +139,8 @@ Metrics compare(const Drive& d, const std::vector<bbx::nav::NavSample>& est, dou
     const double q = v.dot(e.attitude_cov_rad2.ldlt().solve(v));
     nees += q;
     if (q <= 7.815) ++inside;
+    if (t_first < 0) t_first = t.t_s;
+    t_last = t.t_s;
     ++n;
   }
   const double k = static_cast<double>(std::max<std::size_t>(n, 1));
@@ -149,7 +151,13 @@ Metrics compare(const Drive& d, const std::vector<bbx::nav::NavSample>& est, dou
   m.position_rms_m = std::sqrt(x2 / k);
   m.nees_mean = nees / k;
   m.nees_inside_95 = static_cast<double>(inside) / k;
+  m.window_s = t_first < 0 ? 0.0 : t_last - t_first;
   return m;
+}
+
+double chi2_quantile(double dof, double z) {
+  const double c = 2.0 / (9.0 * dof);
+  return dof * std::pow(1.0 - c + z * std::sqrt(c), 3);
 }
 
 Metrics madgwick_tilt(const Drive& d, double t_from_s) {

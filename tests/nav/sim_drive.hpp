@@ -31,7 +31,12 @@ struct Metrics {
   double position_rms_m = 0;
   double nees_mean = 0;           ///< attitude NEES averaged over samples (expected 3)
   double nees_inside_95 = 0;      ///< fraction of samples with NEES <= chi2(3, 0.95) = 7.815
+  double window_s = 0;            ///< time span the metrics cover
 };
+
+/// Wilson-Hilferty approximation of the chi-square quantile with `dof` degrees of freedom at the
+/// standard-normal quantile z (Wilson & Hilferty 1931; within 0.1 % for dof >= 30).
+double chi2_quantile(double dof, double z);
 
 Metrics compare(const Drive& d, const std::vector<bbx::nav::NavSample>& est, double t_from_s = 10.0);
 /// Madgwick MARG (libs/fusion, seed alignment) roll/pitch errors of the vehicle on the same data.

@@ -31,6 +31,7 @@ Nominal inject(const Nominal& x, const Err& dx) {
   y.bg += dx.segment<3>(ibg);
   y.ba += dx.segment<3>(iba);
   y.gps_err += dx.segment<3>(igps);
+  y.gyro_kz += dx.segment<3>(ikz);
   return y;
 }
 
@@ -42,19 +43,24 @@ Err difference(const Nominal& a, const Nominal& b) {
   d.segment<3>(ibg) = a.bg - b.bg;
   d.segment<3>(iba) = a.ba - b.ba;
   d.segment<3>(igps) = a.gps_err - b.gps_err;
+  d.segment<3>(ikz) = a.gyro_kz - b.gyro_kz;
   return d;
 }
 
 void BlockTransition::reset(const Mat3& r0) { *this = BlockTransition{}; r0_ = r0; }
 
-void BlockTransition::add(const Mat3& r, const Vec3& f, double dt) {
+void BlockTransition::add(const Mat3& r, const Vec3& f, double wz, double dt) {
   const Vec3 rf_dt = r * f * dt;
-  vbg_ += skew(rf_dt) * s_r_;
+  const Mat3 rf_x = skew(rf_dt);
+  vbg_ += rf_x * s_r_;
+  vkz_ += rf_x * s_rw_;
   s_r_ += r * dt;
+  s_rw_ += r * (wz * dt);
   dv_ += rf_dt;
   p_dv_ += skew(dv_) * dt;
   p_vbg_ += vbg_ * dt;
   p_sr_ += s_r_ * dt;
+  p_vkz_ += vkz_ * dt;
   t_ += dt;
 }
 
@@ -62,6 +68,9 @@ Transition BlockTransition::phi(const Mat3& r_end) const {
   Transition F;
   F.tt = r_end.transpose() * r0_;
   F.tbg = -r_end.transpose() * s_r_;
+  F.tkz = -r_end.transpose() * s_rw_;
+  F.vkz = vkz_;
+  F.pkz = p_vkz_;
   F.vt = -skew(dv_) * r0_;
   F.vbg = vbg_;
   F.vba = -s_r_;
@@ -75,14 +84,16 @@ Transition BlockTransition::phi(const Mat3& r_end) const {
 Cov Transition::apply(const Cov& M) const {
   const auto a = M.middleRows<3>(ia), v = M.middleRows<3>(iv), p = M.middleRows<3>(ip);
   const auto bg = M.middleRows<3>(ibg), ba = M.middleRows<3>(iba), g = M.middleRows<3>(igps);
-  // lazyProduct: coefficient-wise loops; Eigen's blocked GEMM costs more at 3 x 3 x 18.
+  const auto kz = M.middleRows<3>(ikz);
+  // lazyProduct: coefficient-wise loops; Eigen's blocked GEMM costs more at 3 x 3 x 21.
   Cov out;
-  out.middleRows<3>(ia) = tt.lazyProduct(a) + tbg.lazyProduct(bg);
-  out.middleRows<3>(iv) = vt.lazyProduct(a) + v + vbg.lazyProduct(bg) + vba.lazyProduct(ba);
-  out.middleRows<3>(ip) = pt.lazyProduct(a) + pv * v + p + pbg.lazyProduct(bg) + pba.lazyProduct(ba);
+  out.middleRows<3>(ia) = tt.lazyProduct(a) + tbg.lazyProduct(bg) + tkz.lazyProduct(kz);
+  out.middleRows<3>(iv) = vt.lazyProduct(a) + v + vbg.lazyProduct(bg) + vba.lazyProduct(ba) + vkz.lazyProduct(kz);
+  out.middleRows<3>(ip) = pt.lazyProduct(a) + pv * v + p + pbg.lazyProduct(bg) + pba.lazyProduct(ba) + pkz.lazyProduct(kz);
   out.middleRows<3>(ibg) = bg;
   out.middleRows<3>(iba) = ba;
   out.middleRows<3>(igps) = gps_decay * g;
+  out.middleRows<3>(ikz) = kz;
   return out;
 }
 
@@ -102,6 +113,9 @@ Cov Transition::dense() const {
   F.block<3, 3>(ip, ibg) = pbg;
   F.block<3, 3>(ip, iba) = pba;
   F.block<3, 3>(igps, igps) = Mat3::Identity() * gps_decay;
+  F.block<3, 3>(ia, ikz) = tkz;
+  F.block<3, 3>(iv, ikz) = vkz;
+  F.block<3, 3>(ip, ikz) = pkz;
   return F;
 }
 
@@ -121,7 +135,7 @@ Cov PackedCov::unpack() const {
 
 void integrate(Nominal& x, const Vec3& gyro, const Vec3& accel, double dt, const Earth& earth) {
   const Mat3 r0 = x.q.toRotationMatrix();
-  const Vec3 w = gyro - x.bg - r0.transpose() * earth.rate_ned_rads;
+  const Vec3 w = corrected_rate(x, gyro) - r0.transpose() * earth.rate_ned_rads;
   const Vec3 f = accel - x.ba;
   const Vec3 a0 = r0 * f + earth.gravity_ned_mps2 - 2.0 * earth.rate_ned_rads.cross(x.v);
   x.q = (x.q * quat_exp(w * dt)).normalized();

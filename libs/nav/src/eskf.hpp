@@ -13,11 +13,12 @@ namespace bbx::nav::detail {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 /// Error-state size and layout: attitude (local, rad), velocity NED, position NED, gyro bias,
-/// accel bias, GPS receiver position error NED (first-order Gauss-Markov, docs/nav.md "State").
-inline constexpr int n_err = 18;
+/// accel bias, GPS receiver position error NED (first-order Gauss-Markov), gyro error per unit
+/// of body yaw rate (scale and cross-axis column, docs/nav.md "State").
+inline constexpr int n_err = 21;
 using Err = Eigen::Matrix<double, n_err, 1>;
 using Cov = Eigen::Matrix<double, n_err, n_err>;
-enum : int { ia = 0, iv = 3, ip = 6, ibg = 9, iba = 12, igps = 15 };
+enum : int { ia = 0, iv = 3, ip = 6, ibg = 9, iba = 12, igps = 15, ikz = 18 };
 template <int M>
 using Jacobian = Eigen::Matrix<double, M, n_err>;
 
@@ -25,7 +26,15 @@ struct Nominal {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< ned_from_body
   Vec3 v = Vec3::Zero(), p = Vec3::Zero(), bg = Vec3::Zero(), ba = Vec3::Zero();
   Vec3 gps_err = Vec3::Zero();  ///< receiver position error (NED, m): fix = p + gps_err + noise
+  /// Gyro error per unit of body z rate (body frame): w_meas = w + b_g + k_z w_z. Cars turn about
+  /// z, so this column of the uncalibrated scale / misalignment matrix is the one that matters.
+  Vec3 gyro_kz = Vec3::Zero();
 };
+
+/// Body rate from a gyro sample with the nominal's bias and yaw-column corrections.
+[[nodiscard]] inline Vec3 corrected_rate(const Nominal& x, const Vec3& gyro_body_rads) {
+  return gyro_body_rads - x.bg - x.gyro_kz * (gyro_body_rads.z() - x.bg.z());
+}
 
 [[nodiscard]] Mat3 skew(const Vec3& w);
 [[nodiscard]] Eigen::Quaterniond quat_exp(const Vec3& rotation_rad);
@@ -44,9 +53,9 @@ struct Earth {
 /// A block's transition matrix Phi kept as its non-trivial 3x3 blocks (docs/nav.md
 /// "Propagation"): Phi = I except the attitude, velocity and position rows.
 struct Transition {
-  Mat3 tt = Mat3::Identity(), tbg = Mat3::Zero();                    // attitude row
-  Mat3 vt = Mat3::Zero(), vbg = Mat3::Zero(), vba = Mat3::Zero();     // velocity row (Phi_vv = I)
-  Mat3 pt = Mat3::Zero(), pbg = Mat3::Zero(), pba = Mat3::Zero();     // position row (Phi_pp = I)
+  Mat3 tt = Mat3::Identity(), tbg = Mat3::Zero(), tkz = Mat3::Zero(); // attitude row
+  Mat3 vt = Mat3::Zero(), vbg = Mat3::Zero(), vba = Mat3::Zero(), vkz = Mat3::Zero();  // velocity row (Phi_vv = I)
+  Mat3 pt = Mat3::Zero(), pbg = Mat3::Zero(), pba = Mat3::Zero(), pkz = Mat3::Zero();  // position row (Phi_pp = I)
   double pv = 0.0;                                                    // Phi_pv = T I
   double gps_decay = 1.0;  // Phi_gg = exp(-T / tau) I (Gauss-Markov GPS error)
   /// Phi M, block by block (Phi is the identity outside the attitude, velocity, position rows
@@ -74,8 +83,9 @@ class PackedCov {
 class BlockTransition {
  public:
   void reset(const Mat3& r0);
-  /// One sample: r = ned_from_body at the sample start, f = corrected specific force, dt.
-  void add(const Mat3& r, const Vec3& f, double dt);
+  /// One sample: r = ned_from_body at the sample start, f = corrected specific force, wz =
+  /// corrected body z rate, dt.
+  void add(const Mat3& r, const Vec3& f, double wz, double dt);
   /// Phi for the block; r_end = ned_from_body at the block end.
   [[nodiscard]] Transition phi(const Mat3& r_end) const;
   [[nodiscard]] double duration_s() const { return t_; }
@@ -88,6 +98,9 @@ class BlockTransition {
   Mat3 p_dv_ = Mat3::Zero();        // int [dv(s)]x ds
   Mat3 p_vbg_ = Mat3::Zero();       // int vbg(s) ds
   Mat3 p_sr_ = Mat3::Zero();        // int s_r(s) ds
+  Mat3 s_rw_ = Mat3::Zero();        // int R w_z ds  (the yaw-column terms: as s_r_ with weight w_z)
+  Mat3 vkz_ = Mat3::Zero();         // int [R f]x s_rw(s) ds
+  Mat3 p_vkz_ = Mat3::Zero();       // int vkz(s) ds
   double t_ = 0.0;
 };
 

@@ -75,9 +75,10 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
       const double dt = in.t_s[i] - in.t_s[i - 1];
       const Vec3 w = 0.5 * (in.gyro[i - 1] + in.gyro[i]);
       const Vec3 f = 0.5 * (in.accel[i - 1] + in.accel[i]);
-      bt.add(x.q.toRotationMatrix(), f - x.ba, dt);
+      const Vec3 wc = corrected_rate(x, w);
+      bt.add(x.q.toRotationMatrix(), f - x.ba, wc.z(), dt);
       integrate(x, w, f, dt, in.earth);
-      rotation += (w - x.bg).norm() * dt;
+      rotation += wc.head<2>().norm() * dt;  // the z rate's share is the gyro_kz state
       if (in.clipped[i]) ++clipped;
       if (in.pulse[i]) last_pulse_t = in.t_s[i];
     }

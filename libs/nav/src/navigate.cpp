@@ -59,7 +59,7 @@ NavSample make_sample(const Setup& s, std::size_t i, const Nominal& x, const Cov
     o.gyro_bias_sigma_rads[k] = std::sqrt(std::max(0.0, P(ibg + k, ibg + k)));
     o.accel_bias_sigma_mps2[k] = std::sqrt(std::max(0.0, P(iba + k, iba + k)));
   }
-  o.rate_body_rads = p.gyro[i] - x.bg - R.transpose() * p.earth.rate_ned_rads;
+  o.rate_body_rads = corrected_rate(x, p.gyro[i]) - R.transpose() * p.earth.rate_ned_rads;
   o.specific_force_body_mps2 = p.accel[i] - x.ba;
   o.clipped = p.clipped[i] != 0;
   o.at_rest = rest;

@@ -32,7 +32,7 @@ SmoothedRun run_smoother(const Prepared&, const ForwardRun& fwd) {
     // Phi P_k|k = (P_k|k Phi')' by symmetry, so C' = P_k+1|k^-1 (Phi P_k|k).
     const Cov C = ldlt.solve(nxt.phi.apply(p_filt)).transpose();
     out.nodes[k] = inject(cur.filtered, C * difference(out.nodes[k + 1], nxt.predicted));
-    // lazyProduct: coefficient loops beat Eigen's blocked GEMM at 18 x 18.
+    // lazyProduct: coefficient loops beat Eigen's blocked GEMM at 21 x 21.
     const Cov p = p_filt + C.lazyProduct(Cov((p_next - p_pred).lazyProduct(C.transpose())));
     p_next = 0.5 * (p + p.transpose());
     out.p_nodes[k] = PackedCov(p_next);

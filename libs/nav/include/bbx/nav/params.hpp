@@ -18,7 +18,8 @@ struct NavParams {
   double gyro_bias_walk_rads_rts = 2e-5;      ///< gyro bias random walk; 0..1e-2
   double accel_bias_walk_mps2_rts = 2e-4;     ///< accel bias random walk; 0..1
   /// Relative uncertainty of the gyro scale factor / cross-axis terms (not calibrated: bbx::calib
-  /// fits the bias only): adds (k |rotation of the block|)^2 to the attitude variance; 0..0.1.
+  /// fits the bias only), 0..0.1: the initial sigma of the yaw-rate column (state gyro_kz), and
+  /// (k |roll/pitch rotation of the block|)^2 added to the attitude variance for the other columns.
   double gyro_scale_uncertainty = 0.01;
   bool earth_rotation = true;                 ///< gyros sense the Earth rate (a simulator may not)
   /// Also fill NavResult::forward (the filter alone, per sample, for comparisons; 0.4 kB per
