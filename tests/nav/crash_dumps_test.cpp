@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "rig_clock.hpp"
+#include "sim_drive.hpp"
 
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/nav/navigate.hpp>
@@ -28,15 +29,8 @@ TEST_P(CrashDumps, SpeedAtTimeZero) {
   const auto scenario = bbx::sim::load_scenario_file(std::string(BBX_TESTDATA_DIR) + "/scenarios/" + GetParam() + ".json");
   const auto dump = bbx::parse::parse_dump_file(dir + "/dump.txt");
   ASSERT_TRUE(dump.imu.trigger_sample);
-  bbx::calib::Calibration c;  // the simulator's true errors (the scenario uses the defaults)
-  const auto& e = scenario.errors;
-  c.gyro.calibrated = c.accel.calibrated = c.mag.calibrated = true;
-  c.gyro.bias_rads = e.gyro.bias_rads;
-  c.accel.offset_mps2 = e.accel.offset_mps2;
-  c.accel.matrix = e.accel.scale_misalignment.inverse();
-  c.mag.hard_iron_uT = e.mag.hard_iron_uT;
-  c.mag.soft_iron = e.mag.soft_iron.inverse();
-  const auto samples = bbx::calib::apply_calibration(c, dump.imu.samples);
+  // The simulator's true errors (the scenario uses the defaults).
+  const auto samples = bbx::calib::apply_calibration(navtest::true_calibration(scenario.errors), dump.imu.samples);
   const auto gps = bbx::nav::gps_fixes(dump.gps.records);
   auto params = bbx::nav::NavParams{};
   params.earth_rotation = false;  // libs/sim has no Earth rate

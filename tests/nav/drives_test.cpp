@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "acceptance.hpp"
 #include "sim_drive.hpp"
 
 namespace {
@@ -26,17 +27,7 @@ TEST_P(Drives, AccuracyAgainstTruth) {
             << "madgwick: roll " << mw.roll_rms_deg << "/" << mw.roll_max_deg << " pitch " << mw.pitch_rms_deg
             << "/" << mw.pitch_max_deg << "\n";
   for (const auto& c : r.counts) std::cout << "  " << c.name << " " << c.accepted << "/" << c.rejected << "\n";
-  EXPECT_LE(s.roll_rms_deg, 1.0);
-  EXPECT_LE(s.pitch_rms_deg, 1.0);
-  EXPECT_LE(s.roll_max_deg, 2.0);
-  EXPECT_LE(s.pitch_max_deg, 2.0);
-  EXPECT_LE(s.heading_rms_deg, 1.0);
-  EXPECT_LE(s.speed_rms_kmh, 0.3);
-  EXPECT_LE(s.speed_max_kmh, 1.0);
-  // The simulated receiver's error is a 30 s Gauss-Markov process (1.5 m per axis): it cannot be
-  // averaged away inside one drive, so the bound is 3 m or the fixes' own RMS if that is larger.
-  const double gps_rms = navtest::gps_position_rms_m(d);
-  EXPECT_LE(s.position_rms_m, std::max(3.0, gps_rms));
+  navtest::expect_acceptance_1(s, navtest::gps_position_rms_m(d));
   // Acceptance 3: attitude NEES against the simulator's truth, chi-square bounds. The drive's
   // mean NEES, taking the attitude error as independent once per second (K samples of 3 degrees
   // of freedom), must lie below the 97.5 % point of chi2(3K) / K; and per sample, the NEES must

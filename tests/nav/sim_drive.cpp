@@ -94,33 +94,39 @@ std::vector<bbx::nav::GpsFix> firmware1_gps(const bbx::sim::SimResult& sim, cons
   return out;
 }
 
+bbx::calib::Calibration true_calibration(const bbx::sim::DeviceErrors& e) {
+  bbx::calib::Calibration c;
+  c.gyro.calibrated = c.accel.calibrated = c.mag.calibrated = true;
+  c.gyro.bias_rads = e.gyro.bias_rads;
+  c.accel.offset_mps2 = e.accel.offset_mps2;
+  c.accel.matrix = e.accel.scale_misalignment.inverse();
+  c.mag.hard_iron_uT = e.mag.hard_iron_uT;
+  c.mag.soft_iron = e.mag.soft_iron.inverse();
+  return c;
+}
+
 Drive simulate_drive(const std::string& name, std::uint64_t seed) {
   Drive d;
   d.scenario = bbx::sim::load_scenario_file(std::string(BBX_TESTDATA_DIR) + "/scenarios/" + name + ".json");
   d.sim = bbx::sim::simulate(d.scenario, seed == 0 ? d.scenario.seed : seed);
-  const auto& e = d.sim.errors;
-  bbx::calib::Calibration c;
-  c.gyro.calibrated = true;
-  c.gyro.bias_rads = e.gyro.bias_rads;
-  c.accel.calibrated = true;
-  c.accel.offset_mps2 = e.accel.offset_mps2;
-  c.accel.matrix = e.accel.scale_misalignment.inverse();
-  c.mag.calibrated = true;
-  c.mag.hard_iron_uT = e.mag.hard_iron_uT;
-  c.mag.soft_iron = e.mag.soft_iron.inverse();
-  d.calibrated = bbx::calib::apply_calibration(c, d.sim.samples);
+  d.calibrated = bbx::calib::apply_calibration(true_calibration(d.sim.errors), d.sim.samples);
   d.gps = firmware1_gps(d.sim, d.scenario);
   return d;
 }
 
 Metrics compare(const Drive& d, const std::vector<bbx::nav::NavSample>& est, double t_from_s) {
+  return compare(d.scenario, d.sim.truth, est, t_from_s);
+}
+
+Metrics compare(const bbx::sim::Scenario& scenario, const std::vector<bbx::sim::TruthState>& truth,
+                const std::vector<bbx::nav::NavSample>& est, double t_from_s) {
   Metrics m;
-  const auto& g = d.scenario.gps;
+  const auto& g = scenario.gps;
   const bbx::nav::LocalFrame truth_frame(g.origin_lat_deg, g.origin_lon_deg, g.origin_alt_m);
   double r2 = 0, p2 = 0, h2 = 0, s2 = 0, x2 = 0, nees = 0, t_first = -1, t_last = 0;
   std::size_t n = 0, inside = 0;
-  for (std::size_t i = 0; i < est.size(); ++i) {
-    const auto& t = d.sim.truth[i];
+  for (std::size_t i = 0; i < est.size() && i < truth.size(); ++i) {
+    const auto& t = truth[i];
     if (t.t_s < t_from_s) continue;
     const auto& e = est[i];
     const double dr = wrap180(e.roll_deg - t.roll_deg), dp = wrap180(e.pitch_deg - t.pitch_deg);

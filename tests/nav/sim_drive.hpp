@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <bbx/calib/calibration.hpp>
 #include <bbx/nav/navigate.hpp>
 #include <bbx/sim/scenario.hpp>
 #include <bbx/sim/offline_run.hpp>
@@ -19,6 +20,9 @@ struct Drive {
   std::vector<bbx::nav::GpsFix> gps;
 };
 
+/// The calibration that removes the simulator's true errors (gyro bias, accel offset and matrix,
+/// hard and soft iron; the gyro scale / misalignment stays, as bbx::calib leaves it).
+bbx::calib::Calibration true_calibration(const bbx::sim::DeviceErrors& e);
 /// name: file in testdata/scenarios. earth_rotation off: libs/sim does not model it.
 Drive simulate_drive(const std::string& name, std::uint64_t seed = 0);
 std::vector<bbx::nav::GpsFix> firmware1_gps(const bbx::sim::SimResult& sim, const bbx::sim::Scenario& s);
@@ -39,6 +43,9 @@ struct Metrics {
 double chi2_quantile(double dof, double z);
 
 Metrics compare(const Drive& d, const std::vector<bbx::nav::NavSample>& est, double t_from_s = 10.0);
+/// The same against any truth per estimate sample (truth[i] at est[i]); t_from_s on truth time.
+Metrics compare(const bbx::sim::Scenario& scenario, const std::vector<bbx::sim::TruthState>& truth,
+                const std::vector<bbx::nav::NavSample>& est, double t_from_s);
 /// Madgwick MARG (libs/fusion, seed alignment) roll/pitch errors of the vehicle on the same data.
 Metrics madgwick_tilt(const Drive& d, double t_from_s = 10.0);
 /// RMS horizontal error of the GPS fixes themselves against truth at their epochs (t >= t_from_s).
