@@ -71,7 +71,7 @@ void BM_NavSmoother(benchmark::State& state) {
   const auto fwd = bbx::nav::detail::run_forward(setup.prepared, p);
   std::vector<bbx::nav::detail::Nominal> block;
   for (auto _ : state) {
-    auto s = bbx::nav::detail::run_smoother(setup.prepared, fwd);
+    auto s = bbx::nav::detail::run_smoother(setup.prepared, p, fwd);
     for (std::size_t k = 1; k < fwd.nodes.size(); ++k) {
       bbx::nav::detail::smoothed_block_states(setup.prepared, fwd, s, k, block);
       benchmark::DoNotOptimize(block.data());

@@ -13,7 +13,11 @@ double gps_decay(const NavParams& prm, double T) {
   return prm.gps_error_correlation_s > 0.0 ? std::exp(-T / prm.gps_error_correlation_s) : 0.0;
 }
 
-Cov process_noise(const Prepared& in, const NavParams& prm, double T, std::size_t clipped, double rotation_rad) {
+}  // namespace
+
+Cov process_noise(const Prepared& in, const NavParams& prm, const NoiseInputs& noise) {
+  const double T = noise.duration_s, rotation_rad = noise.rotation_rad;
+  const auto clipped = noise.clipped;
   Cov Q = Cov::Zero();
   const double sg2 = prm.gyro_noise_rads_rthz * prm.gyro_noise_rads_rthz;
   const double sa2 = prm.accel_noise_mps2_rthz * prm.accel_noise_mps2_rthz;
@@ -34,8 +38,6 @@ Cov process_noise(const Prepared& in, const NavParams& prm, double T, std::size_
   return Q;
 }
 
-}  // namespace
-
 ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
   const std::size_t n = in.t_s.size();
   const auto bs = static_cast<std::size_t>(prm.block_samples);
@@ -55,7 +57,6 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
     Node& node0 = out.nodes.emplace_back();
     node0.sample = 0;
     node0.predicted = x;
-    node0.p_pred = PackedCov(P);
     if (in.pulse[0]) last_pulse_t = in.t_s[0];
     BlockSummary b{0, 0, in.t_s[0] - last_pulse_t <= prm.pulse_hold_s, Vec3::Zero()};
     node0.rest = update_node(in, prm, b, next_gps, in.t_s[0], x, P, out.counts);
@@ -87,9 +88,9 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
     node.phi = bt.phi(x.q.toRotationMatrix());
     node.phi.gps_decay = gps_decay(prm, bt.duration_s());
     x.gps_err *= node.phi.gps_decay;
-    P = node.phi.propagate(P, process_noise(in, prm, bt.duration_s(), clipped, rotation));
+    node.noise = {bt.duration_s(), rotation, clipped};
+    P = node.phi.propagate(P, process_noise(in, prm, node.noise));
     node.predicted = x;
-    node.p_pred = PackedCov(P);
     BlockSummary b{first, last, in.t_s[last] - last_pulse_t <= prm.pulse_hold_s,
                    (x.v - v_start) / std::max(bt.duration_s(), 1e-9)};
     node.rest = update_node(in, prm, b, next_gps, in.t_s[last], x, P, out.counts);

@@ -15,7 +15,7 @@ namespace {
 using namespace detail;
 constexpr double deg = 180.0 / std::numbers::pi;
 
-NavSample make_sample(const Setup& s, std::size_t i, const Nominal& x, const Cov& P, bool rest) {
+NavSample make_sample(const Setup& s, std::size_t i, const Nominal& x, const OutputCov& P, bool rest) {
   const Prepared& p = s.prepared;
   NavSample o;
   o.index = p.index[i];
@@ -37,7 +37,7 @@ NavSample make_sample(const Setup& s, std::size_t i, const Nominal& x, const Cov
     o.lon_deg = g.y();
     o.alt_m = g.z();
   }
-  o.attitude_cov_rad2 = P.block<3, 3>(ia, ia);
+  o.attitude_cov_rad2 = P.attitude;
   // Euler-rate matrix maps the local (body) attitude error to (roll, pitch, heading) errors.
   const double cp = std::max(std::cos(pitch), 1e-6);
   Mat3 J;
@@ -48,16 +48,16 @@ NavSample make_sample(const Setup& s, std::size_t i, const Nominal& x, const Cov
   o.roll_sigma_deg = std::sqrt(std::max(0.0, E(0, 0))) * deg;
   o.pitch_sigma_deg = std::sqrt(std::max(0.0, E(1, 1))) * deg;
   o.heading_sigma_deg = std::sqrt(std::max(0.0, E(2, 2))) * deg;
-  const Mat3 Pv = P.block<3, 3>(iv, iv);
+  const Mat3& Pv = P.velocity;
   const double spd = x.v.norm();
   o.speed_sigma_mps = spd > 0.1 ? std::sqrt(std::max(0.0, (x.v / spd).dot(Pv * (x.v / spd))))
                                 : std::sqrt(std::max(0.0, Pv.trace()));
-  o.horizontal_position_sigma_m = std::sqrt(std::max(0.0, P(ip, ip) + P(ip + 1, ip + 1)));
+  o.horizontal_position_sigma_m = std::sqrt(std::max(0.0, P.horizontal_position));
   o.gyro_bias_body_rads = x.bg;
   o.accel_bias_body_mps2 = x.ba;
   for (int k = 0; k < 3; ++k) {
-    o.gyro_bias_sigma_rads[k] = std::sqrt(std::max(0.0, P(ibg + k, ibg + k)));
-    o.accel_bias_sigma_mps2[k] = std::sqrt(std::max(0.0, P(iba + k, iba + k)));
+    o.gyro_bias_sigma_rads[k] = std::sqrt(std::max(0.0, P.gyro_bias[k]));
+    o.accel_bias_sigma_mps2[k] = std::sqrt(std::max(0.0, P.accel_bias[k]));
   }
   o.rate_body_rads = corrected_rate(x, p.gyro[i]) - R.transpose() * p.earth.rate_ned_rads;
   o.specific_force_body_mps2 = p.accel[i] - x.ba;
@@ -73,35 +73,35 @@ NavResult navigate(const NavInput& input, const NavParams& params) {
     throw std::invalid_argument("navigate: invalid parameters: " + errors.front());
   Setup s = prepare(input, params);
   const ForwardRun fwd = run_forward(s.prepared, params);
-  const SmoothedRun sm = run_smoother(s.prepared, fwd);
+  const SmoothedRun sm = run_smoother(s.prepared, params, fwd);
 
   NavResult r;
   const std::size_t n = s.prepared.t_s.size(), nodes = fwd.nodes.size();
   if (params.forward_samples) r.forward.reserve(n);
   r.smoothed.reserve(n);
-  // Node covariances are unpacked once per block: the one before the block and the one at its end.
-  Cov pf_prev = fwd.nodes[0].p_filt.unpack(), ps_prev = sm.p_nodes[0].unpack();
+  // The filter's node covariances are unpacked once per block (forward samples only).
+  OutputCov pf_prev;
+  if (params.forward_samples) pf_prev = OutputCov::of(fwd.nodes[0].p_filt.unpack());
   if (params.forward_samples) r.forward.push_back(make_sample(s, 0, fwd.nodes[0].filtered, pf_prev, fwd.nodes[0].rest));
-  r.smoothed.push_back(make_sample(s, 0, sm.nodes[0], ps_prev, fwd.nodes[0].rest));
+  r.smoothed.push_back(make_sample(s, 0, sm.nodes[0], sm.cov[0], fwd.nodes[0].rest));
   std::vector<Nominal> states;
   states.reserve(static_cast<std::size_t>(params.block_samples));
   for (std::size_t k = 1; k < nodes; ++k) {
     const std::size_t a = fwd.nodes[k - 1].sample, b = fwd.nodes[k].sample;
-    const Cov pf = fwd.nodes[k].p_filt.unpack(), ps = sm.p_nodes[k].unpack();
     if (params.forward_samples) {
+      const OutputCov pf = OutputCov::of(fwd.nodes[k].p_filt.unpack());
       // The filter's covariance is the previous node's until the update at this node.
       forward_block_states(s.prepared, fwd, k, states);
       for (std::size_t i = a + 1; i <= b; ++i)
         r.forward.push_back(make_sample(s, i, states[i - a - 1], i == b ? pf : pf_prev, fwd.nodes[i == b ? k : k - 1].rest));
+      pf_prev = pf;
     }
     // Smoothed covariance: the nearer of the two nodes around the sample (ties: the earlier).
     smoothed_block_states(s.prepared, fwd, sm, k, states);
     for (std::size_t i = a + 1; i <= b; ++i) {
-      const bool later = b - i < i - a;
-      r.smoothed.push_back(make_sample(s, i, states[i - a - 1], later ? ps : ps_prev, fwd.nodes[later ? k : k - 1].rest));
+      const std::size_t ks = b - i < i - a ? k : k - 1;
+      r.smoothed.push_back(make_sample(s, i, states[i - a - 1], sm.cov[ks], fwd.nodes[ks].rest));
     }
-    pf_prev = pf;
-    ps_prev = ps;
   }
   if (s.frame) {
     r.has_origin = true;

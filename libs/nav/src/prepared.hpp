@@ -41,14 +41,33 @@ struct Prepared {
   Cov p0 = Cov::Identity();
 };
 
-/// What the smoother needs of one covariance step, and what the outputs need of the filter.
+/// What sets a block's process noise (forward.cpp process_noise).
+struct NoiseInputs {
+  double duration_s = 0.0;
+  double rotation_rad = 0.0;  ///< roll/pitch rotation of the block
+  std::size_t clipped = 0;    ///< clipped samples in the block
+};
+
+/// What the smoother needs of one covariance step, and what the outputs need of the filter. The
+/// prediction covariance is not stored: P_k|k-1 = Phi P_k-1|k-1 Phi' + Q(noise) is recomputed.
 struct Node {
   std::size_t sample = 0;   ///< IMU sample index of the node
   Nominal predicted, filtered;
-  PackedCov p_pred, p_filt;
+  PackedCov p_filt;
   Transition phi;           ///< previous node -> this one (identity for node 0)
+  NoiseInputs noise;
   bool rest = false;
 };
+
+/// The covariance parts the per-sample outputs report (navigate.cpp).
+struct OutputCov {
+  Mat3 attitude = Mat3::Zero(), velocity = Mat3::Zero();
+  double horizontal_position = 0.0;  ///< P_nn + P_ee
+  Vec3 gyro_bias = Vec3::Zero(), accel_bias = Vec3::Zero();  ///< variances
+  [[nodiscard]] static OutputCov of(const Cov& P);
+};
+
+[[nodiscard]] Cov process_noise(const Prepared& in, const NavParams& prm, const NoiseInputs& noise);
 
 struct Counts {
   std::array<std::size_t, m_count> accepted{}, rejected{};
@@ -63,13 +82,13 @@ struct ForwardRun {
 
 [[nodiscard]] ForwardRun run_forward(const Prepared& in, const NavParams& params);
 
-/// Smoothed nominal state and covariance per node.
+/// Smoothed nominal state and the reported covariance parts per node.
 struct SmoothedRun {
   std::vector<Nominal> nodes;
-  std::vector<PackedCov> p_nodes;
+  std::vector<OutputCov> cov;
   std::size_t fallbacks = 0;
 };
-[[nodiscard]] SmoothedRun run_smoother(const Prepared& in, const ForwardRun& fwd);
+[[nodiscard]] SmoothedRun run_smoother(const Prepared& in, const NavParams& params, const ForwardRun& fwd);
 
 /// States of the samples of block k (nodes[k-1].sample + 1 .. nodes[k].sample, k >= 1) into out:
 /// re-integrated from the previous node as the forward pass did, ending at the node's filtered
