@@ -20,6 +20,7 @@ add_library(bbx_parse
   src/imu_log.cpp
   src/imu_records.cpp
   src/named_fields.cpp
+  src/ordered_writer.cpp
   src/read_file.cpp
   src/record_fields.cpp
   src/records.cpp
@@ -33,5 +34,6 @@ target_include_directories(bbx_parse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_compile_features(bbx_parse PUBLIC cxx_std_20)
 target_link_libraries(bbx_parse
   PUBLIC bbx::imu Eigen3::Eigen  # imported target: its headers are SYSTEM includes
+         Threads::Threads
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto bbx::version)
 bbx_target_warnings(bbx_parse)

@@ -109,5 +109,34 @@ TEST(ImuModelApply, CorrectionModelsOfTheContract) {
   EXPECT_EQ(o.index, 42u);
 }
 
+// Fuzz findings: an optional member of the wrong type (provenance "forced" an array, a gate a
+// number) threw nlohmann's type_error past the reader; it is a CalibrationFileError naming it.
+TEST(CalibrationFile, OptionalMembersOfTheWrongTypeNameTheField) {
+  auto j = nlohmann::json::parse(write_calibration(example()));
+  j["provenance"]["forced"] = {1.0, 2.0};
+  try {
+    (void)read_calibration_text(j.dump());
+    FAIL();
+  } catch (const CalibrationFileError& e) {
+    EXPECT_EQ(e.field(), "/provenance/forced");
+  }
+  j = nlohmann::json::parse(write_calibration(example()));
+  j["accel"]["gates"][0] = 3.0;
+  try {
+    (void)read_calibration_text(j.dump());
+    FAIL();
+  } catch (const CalibrationFileError& e) {
+    EXPECT_EQ(e.field(), "/accel/gates/0");
+  }
+  j = nlohmann::json::parse(write_calibration(example()));
+  j["accel"]["gates"][0]["unit"] = false;
+  try {
+    (void)read_calibration_text(j.dump());
+    FAIL();
+  } catch (const CalibrationFileError& e) {
+    EXPECT_EQ(e.field(), "/accel/gates/0/unit");
+  }
+}
+
 }  // namespace
 }  // namespace bbx::calib

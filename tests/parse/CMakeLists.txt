@@ -11,6 +11,7 @@ add_executable(bbx_parse_tests
   imu_csv_test.cpp
   owned_input_test.cpp
   gps_fix_time_test.cpp
+  ordered_writer_test.cpp
 )
 target_link_libraries(bbx_parse_tests PRIVATE bbx::parse fmt::fmt GTest::gtest GTest::gtest_main)
 # decimal_test and imu_csv_test check internal fast paths against their plain references;

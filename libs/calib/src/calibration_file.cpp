@@ -78,6 +78,14 @@ bool get_bool(const nlohmann::json& j, const std::string& path) {
   return j.get<bool>();
 }
 
+// An optional member: `fallback` when absent, else it must have the type (the error names it).
+std::string optional_str(const nlohmann::json& obj, const char* key, const std::string& path) {
+  return obj.contains(key) ? get_str(obj.at(key), path + "/" + key) : std::string();
+}
+bool optional_bool(const nlohmann::json& obj, const char* key, const std::string& path) {
+  return obj.contains(key) && get_bool(obj.at(key), path + "/" + key);
+}
+
 FitReport get_report(const nlohmann::json& s, const std::string& path) {
   FitReport r;
   r.method = get_str(at(s, "method", path), path + "/method");
@@ -88,15 +96,20 @@ FitReport get_report(const nlohmann::json& s, const std::string& path) {
     }
   }
   if (s.contains("gates")) {
-    for (const auto& g : s.at("gates")) {
+    const auto& gates = s.at("gates");
+    if (!gates.is_array()) throw CalibrationFileError(path + "/gates", "expected an array");
+    for (std::size_t i = 0; i < gates.size(); ++i) {
+      const auto& g = gates[i];
+      const std::string at_gate = path + "/gates/" + std::to_string(i);
+      if (!g.is_object()) throw CalibrationFileError(at_gate, "expected an object");
       Gate x;
-      x.name = g.value("name", "");
+      x.name = optional_str(g, "name", at_gate);
       x.value = g.contains("value") && g.at("value").is_number() ? g.at("value").get<double>() : NAN;
       x.limit = g.contains("limit") && g.at("limit").is_number() ? g.at("limit").get<double>() : NAN;
-      x.relation = g.value("relation", "");
-      x.unit = g.value("unit", "");
-      x.passed = g.value("passed", false);
-      x.advice = g.value("advice", "");
+      x.relation = optional_str(g, "relation", at_gate);
+      x.unit = optional_str(g, "unit", at_gate);
+      x.passed = optional_bool(g, "passed", at_gate);
+      x.advice = optional_str(g, "advice", at_gate);
       r.gates.push_back(x);
     }
   }
@@ -227,14 +240,15 @@ Calibration read_calibration_text(const std::string& text) {
   }
   if (j.contains("provenance")) {
     const auto& p = j.at("provenance");
-    c.provenance.tool = p.value("tool", "");
-    c.provenance.tool_version = p.value("tool_version", "");
-    c.provenance.git_hash = p.value("git_hash", "");
-    c.provenance.created_utc = p.value("created_utc", "");
-    c.provenance.command = p.value("command", "");
-    c.provenance.input_path = p.value("input_path", "");
-    c.provenance.input_sha256 = p.value("input_sha256", "");
-    c.provenance.forced = p.value("forced", false);
+    if (!p.is_object()) throw CalibrationFileError("/provenance", "expected an object");
+    c.provenance.tool = optional_str(p, "tool", "/provenance");
+    c.provenance.tool_version = optional_str(p, "tool_version", "/provenance");
+    c.provenance.git_hash = optional_str(p, "git_hash", "/provenance");
+    c.provenance.created_utc = optional_str(p, "created_utc", "/provenance");
+    c.provenance.command = optional_str(p, "command", "/provenance");
+    c.provenance.input_path = optional_str(p, "input_path", "/provenance");
+    c.provenance.input_sha256 = optional_str(p, "input_sha256", "/provenance");
+    c.provenance.forced = optional_bool(p, "forced", "/provenance");
   }
   const auto& g = at(j, "gyro", "");
   c.gyro.calibrated = get_bool(at(g, "calibrated", "/gyro"), "/gyro/calibrated");

@@ -57,10 +57,10 @@ std::vector<std::string> FuseParams::validate() const {
 
 namespace {
 
-// Mahony and bbx: the whole run first (the offline form needs all of it), then the sink.
-void run_other_filter(std::span<const imu::ImuSample> samples, const FuseParams& params,
-                      const MadgwickState& initial, FusionResult& result,
-                      const OrientationSink& sink) {
+// bbx-offline: the whole run first (the forward-backward form needs all of it), then the sink.
+void run_offline_filter(std::span<const imu::ImuSample> samples, const FuseParams& params,
+                        const std::optional<Eigen::Quaterniond>& given, FusionResult& result,
+                        const OrientationSink& sink) {
   const std::size_t n = samples.size();
   std::vector<Eigen::Vector3d> gyro(n), accel(n), mag;
   if (params.mode == FusionMode::marg) mag.resize(n);
@@ -69,21 +69,10 @@ void run_other_filter(std::span<const imu::ImuSample> samples, const FuseParams&
     accel[k] = params.alignment.f_from_mpu * samples[k].accel_mps2;
     if (!mag.empty()) mag[k] = params.alignment.f_from_mag * samples[k].mag_uT;
   }
-  const AlignedInputs in{gyro, accel, mag};
-  const double dt = result.sample_period_s;
-  // bbx initialises itself from the first sample unless an e-compass window was asked for.
-  std::optional<Eigen::Quaterniond> given;
-  if (result.ecompass) given = initial.nwu_from_f;
-  Orientations q;
-  switch (params.filter) {
-    case FilterKind::mahony: q = run_mahony(in, params.mahony, dt, initial.nwu_from_f); break;
-    case FilterKind::bbx: q = run_bbx(in, params.bbx, dt, given); break;
-    case FilterKind::bbx_offline: q = run_bbx_offline(in, params.bbx, dt, given); break;
-    case FilterKind::madgwick: break;
-  }
+  const Orientations q = run_bbx_offline(AlignedInputs{gyro, accel, mag}, params.bbx, result.sample_period_s, given);
   OrientationSample out;
   for (std::size_t k = 0; k < n; ++k) {
-    // The same rule as the Madgwick path: a non-finite state names its sample.
+    // The same rule as the online filters: a non-finite state names its sample.
     if (!q[k].coeffs().allFinite())
       throw NonFiniteState("the orientation became non-finite at " + sample_name(k, samples[k]));
     ++result.updates;
@@ -98,6 +87,55 @@ void run_other_filter(std::span<const imu::ImuSample> samples, const FuseParams&
     result.initial_state.nwu_from_f = q.front();
     result.final_state.nwu_from_f = q.back();
   }
+}
+
+// The online filters (Madgwick, Mahony, bbx): one update per sample straight into the sink, no
+// per-sample arrays (a long log is not held twice). step(gyro, accel, mag) updates the filter and
+// returns the outcome; state() is its orientation after the update. With initial_is_first_output
+// the first output is reported as the initial state (bbx initialises itself from the first sample).
+template <class Step, class State>
+void run_online_filter(std::span<const imu::ImuSample> samples, const FuseParams& params,
+                       FusionResult& result, const OrientationSink& sink, Step step, State state,
+                       bool initial_is_first_output) {
+  const Eigen::Matrix3d& f_from_mpu = params.alignment.f_from_mpu;
+  const Eigen::Matrix3d& f_from_mag = params.alignment.f_from_mag;
+  const bool marg = params.mode == FusionMode::marg;
+  OrientationSample out;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const auto& s = samples[k];
+    const Eigen::Vector3d mag = marg ? Eigen::Vector3d(f_from_mag * s.mag_uT) : Eigen::Vector3d::Zero();
+    const UpdateOutcome outcome = step(Eigen::Vector3d(f_from_mpu * s.gyro_rads),
+                                       Eigen::Vector3d(f_from_mpu * s.accel_mps2), mag);
+    if (outcome == UpdateOutcome::skipped_zero_accel) ++result.skipped_zero_accel;
+    if (outcome == UpdateOutcome::skipped_zero_mag) ++result.skipped_zero_mag;
+    out.nwu_from_f = state();
+    // Every filter passes here: a non-finite state is an error naming the sample, never a `nan`
+    // in the output.
+    if (!out.nwu_from_f.coeffs().allFinite())
+      throw NonFiniteState("the orientation became non-finite at " + sample_name(k, s));
+    if (outcome == UpdateOutcome::updated) ++result.updates;
+    if (k == 0 && initial_is_first_output) result.initial_state.nwu_from_f = out.nwu_from_f;
+    out.index = s.index;
+    out.t_s = s.t_s;
+    out.euler = euler_zyx_deg(out.nwu_from_f);
+    out.outcome = outcome;
+    sink(out);
+  }
+  if (!samples.empty()) result.final_state.nwu_from_f = out.nwu_from_f;
+}
+
+// Mahony and bbx: update(gyro, accel, mag, marg) on every sample (their own rules decide what
+// a sample corrects); the first output is the initial state.
+template <class Filter>
+void run_always_updating(Filter& filter, std::span<const imu::ImuSample> samples,
+                         const FuseParams& params, FusionResult& result, const OrientationSink& sink) {
+  const bool marg = params.mode == FusionMode::marg;
+  run_online_filter(samples, params, result, sink,
+      [&](const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& mag) {
+        (void)filter.update(gyro, accel, mag, marg);
+        return UpdateOutcome::updated;
+      },
+      [&] { return filter.state().nwu_from_f; }, true);
 }
 
 }  // namespace
@@ -158,39 +196,42 @@ FusionResult fuse(std::span<const imu::ImuSample> samples, const FuseParams& par
   }
   result.initial_state = initial;
 
-  if (params.filter != FilterKind::madgwick) {
-    run_other_filter(samples, params, initial, result, sink);
-    if (result.updates == 0)
-      throw NoUpdate(fmt::format("none of the {} samples updated the filter", n));
-    return result;
-  }
-  Madgwick filter(params.madgwick, result.sample_period_s, initial);
-  OrientationSample out;
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto& s = samples[k];
-    const Eigen::Vector3d accel = f_from_mpu * s.accel_mps2;
-    const Eigen::Vector3d gyro = f_from_mpu * s.gyro_rads;
-    const UpdateOutcome outcome = marg ? filter.update_marg(gyro, accel, f_from_mag * s.mag_uT)
-                                       : filter.update_imu(gyro, accel);
-    if (outcome == UpdateOutcome::skipped_zero_accel) ++result.skipped_zero_accel;
-    if (outcome == UpdateOutcome::skipped_zero_mag) ++result.skipped_zero_mag;
-    // Every filter passes here: a non-finite state is an error naming the sample, never a `nan`
-    // in the output.
-    if (!filter.state().nwu_from_f.coeffs().allFinite())
-      throw NonFiniteState("the orientation became non-finite at " + sample_name(k, s));
-    if (outcome == UpdateOutcome::updated) ++result.updates;
-    out.index = s.index;
-    out.t_s = s.t_s;
-    out.nwu_from_f = filter.state().nwu_from_f;
-    out.euler = euler_zyx_deg(out.nwu_from_f);
-    out.outcome = outcome;
-    sink(out);
+  const double dt = result.sample_period_s;
+  // bbx initialises itself from the first sample unless an e-compass window was asked for.
+  std::optional<Eigen::Quaterniond> given;
+  if (result.ecompass) given = initial.nwu_from_f;
+  switch (params.filter) {
+    case FilterKind::madgwick: {
+      Madgwick filter(params.madgwick, dt, initial);
+      run_online_filter(samples, params, result, sink,
+          [&](const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& mag) {
+            return marg ? filter.update_marg(gyro, accel, mag) : filter.update_imu(gyro, accel);
+          },
+          [&] { return filter.state().nwu_from_f; }, false);
+      result.final_state = filter.state();
+      break;
+    }
+    case FilterKind::mahony: {
+      Mahony filter(params.mahony, dt, MahonyState{initial.nwu_from_f, Eigen::Vector3d::Zero()});
+      run_always_updating(filter, samples, params, result, sink);
+      break;
+    }
+    case FilterKind::bbx: {
+      BbxAhrsState start;
+      if (given) {
+        start.nwu_from_f = *given;
+        start.initialised = true;
+      }
+      BbxAhrs filter(params.bbx, dt, start);
+      run_always_updating(filter, samples, params, result, sink);
+      break;
+    }
+    case FilterKind::bbx_offline: run_offline_filter(samples, params, given, result, sink); break;
   }
   if (result.updates == 0)
     throw NoUpdate(fmt::format("none of the {} samples updated the filter (zero accel {}, zero mag "
                                "{}): no orientation was estimated", n, result.skipped_zero_accel,
                                result.skipped_zero_mag));
-  result.final_state = filter.state();
   return result;
 }
 

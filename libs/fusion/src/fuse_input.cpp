@@ -213,9 +213,11 @@ FuseInputResult fuse_input(const io::Input& input, const io::Input* calibration_
       throw Failure(ExitCode::invalid, input.name + ": " + e.what());
     }
   }();
-  std::vector<double> t_s(in.samples.size());
-  for (std::size_t k = 0; k < t_s.size(); ++k) t_s[k] = in.samples[k].t_s;
-  const SamplePeriodEstimate steps = fused.period_estimate.value_or(estimate_sample_period(t_s));
+  const SamplePeriodEstimate steps = fused.period_estimate ? *fused.period_estimate : [&] {
+    std::vector<double> t_s(in.samples.size());
+    for (std::size_t k = 0; k < t_s.size(); ++k) t_s[k] = in.samples[k].t_s;
+    return estimate_sample_period(t_s);
+  }();
   if (steps.irregular_steps > 0)
     warnings.push_back(fmt::format("{} of {} time steps differ from the sample period {} s by more than 1 % "
                                    "(min {} s, max {} s); they were integrated with the nominal period",

@@ -5,16 +5,40 @@
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <string>
+
 namespace bbx::fusion {
 namespace {
-constexpr std::size_t flush_bytes = std::size_t{1} << 20;
+
+constexpr std::size_t chunk_lines = 8192;  // about 0.9 MiB of text
+
+void append_line(fmt::memory_buffer& buf, const OrientationSample& s) {
+  const auto& q = s.nwu_from_f;
+  fmt::format_to(fmt::appender(buf), FMT_COMPILE("{},"), s.index);
+  const auto field = [&buf](double v, int decimals, char end) {
+    append_fixed(buf, v, decimals);
+    buf.push_back(end);
+  };
+  field(s.t_s, 6, ',');
+  field(q.w(), 15, ',');
+  field(q.x(), 15, ',');
+  field(q.y(), 15, ',');
+  field(q.z(), 15, ',');
+  field(s.euler.roll_deg, 9, ',');
+  field(s.euler.pitch_deg, 9, ',');
+  field(s.euler.yaw_deg, 9, '\n');
+}
+
 }  // namespace
 
 // Fixed-point output is exact for a given double (append_fixed, identical to fmt's) and locale
-// independent, so the same result always gives the same bytes.
-OrientationCsvWriter::OrientationCsvWriter(std::ostream& out) : out_(out) {
-  buf_.reserve(flush_bytes + 256);
-  fmt::format_to(fmt::appender(buf_), FMT_COMPILE("{}\n"), orientation_csv_header);
+// independent, so the same result always gives the same bytes. One worker: the caller's thread
+// runs the filter meanwhile.
+OrientationCsvWriter::OrientationCsvWriter(std::ostream& out)
+    : writer_(out, std::min(1u, parse::OrderedWriter::default_workers()), 4) {
+  pending_.reserve(chunk_lines);
+  writer_.submit([](std::string& text) { text = std::string(orientation_csv_header) + "\n"; });
 }
 
 OrientationCsvWriter::~OrientationCsvWriter() {
@@ -25,27 +49,24 @@ OrientationCsvWriter::~OrientationCsvWriter() {
 }
 
 void OrientationCsvWriter::write(const OrientationSample& s) {
-  const auto& q = s.nwu_from_f;
-  fmt::format_to(fmt::appender(buf_), FMT_COMPILE("{},"), s.index);
-  const auto field = [this](double v, int decimals, char end) {
-    append_fixed(buf_, v, decimals);
-    buf_.push_back(end);
-  };
-  field(s.t_s, 6, ',');
-  field(q.w(), 15, ',');
-  field(q.x(), 15, ',');
-  field(q.y(), 15, ',');
-  field(q.z(), 15, ',');
-  field(s.euler.roll_deg, 9, ',');
-  field(s.euler.pitch_deg, 9, ',');
-  field(s.euler.yaw_deg, 9, '\n');
-  if (buf_.size() >= flush_bytes) finish();
+  pending_.push_back(s);
+  if (pending_.size() >= chunk_lines) submit_pending();
+}
+
+void OrientationCsvWriter::submit_pending() {
+  if (pending_.empty()) return;
+  writer_.submit([lines = std::move(pending_)](std::string& text) {
+    fmt::memory_buffer buf;
+    for (const auto& s : lines) append_line(buf, s);
+    text.assign(buf.data(), buf.size());
+  });
+  pending_ = {};
+  pending_.reserve(chunk_lines);
 }
 
 void OrientationCsvWriter::finish() {
-  if (buf_.size() == 0) return;
-  out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
-  buf_.clear();
+  submit_pending();
+  writer_.finish();
 }
 
 void write_orientation_csv(std::ostream& out, const FusionResult& result) {

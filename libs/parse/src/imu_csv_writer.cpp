@@ -1,10 +1,12 @@
-// The imu.csv writer (docs/bbx-parse.md "imu.csv"): streamed in blocks, numbers through the
+// The imu.csv writer (docs/bbx-parse.md "imu.csv"): streamed in chunks, numbers through the
 // exact formatters of number_text.hpp (the same text as fmt's {:.9g} / {:.6f}).
 #include <bbx/parse/imu_csv.hpp>
 
 #include <algorithm>
 #include <array>
 #include <string>
+
+#include <bbx/parse/ordered_writer.hpp>
 
 #include "number_text.hpp"
 
@@ -14,33 +16,24 @@ ImuCsvColumns ImuCsvColumns::all() {
   return ImuCsvColumns{true, true, true, true, true, true, true, true, true, true, true};
 }
 
-void write_imu_csv(std::ostream& out, std::span<const imu::ImuSample> samples,
-                   const ImuCsvColumns& c) {
-  // Rows are formatted into one block and written when it is full: one write per MiB.
-  constexpr std::size_t block = std::size_t{1} << 20;
-  // Longest row: every number at its longest, 22 commas and the newline, and the scratch bytes
-  // the last formatter may write past its text.
-  constexpr std::size_t max_row = detail::max_fixed6_chars + 9 * detail::max_g9_chars +
-                                  13 * detail::max_int_chars + 23 + detail::scratch_chars;
-  std::string buf(block + max_row, '\0');
-  char* const begin = buf.data();
-  char* p = begin;
-  // Header: the selected columns in imu_csv_columns order.
-  const std::array<bool, imu_csv_columns.size()> on{
-      c.index,     c.t_s,       c.accel_si,  c.accel_si,  c.accel_si,  c.gyro_si,
-      c.gyro_si,   c.gyro_si,   c.mag_si,    c.mag_si,    c.mag_si,    c.accel_raw,
-      c.accel_raw, c.accel_raw, c.gyro_raw,  c.gyro_raw,  c.gyro_raw,  c.mag_raw,
-      c.mag_raw,   c.mag_raw,   c.flags,     c.sram_address, c.line};
-  for (std::size_t i = 0; i < on.size(); ++i) {
-    if (!on[i]) continue;
-    if (p != begin) *p++ = ',';
-    p = std::copy(imu_csv_columns[i].begin(), imu_csv_columns[i].end(), p);
-  }
-  *p++ = '\n';  // the header (under 300 bytes) fits the block's slack
+namespace {
+
+// Longest row: every number at its longest, 22 commas and the newline, and the scratch bytes
+// the last formatter may write past its text.
+constexpr std::size_t max_row = detail::max_fixed6_chars + 9 * detail::max_g9_chars +
+                                13 * detail::max_int_chars + 23 + detail::scratch_chars;
+
+// Appends rows of `samples` with the selected columns (the header is separate) to `text`; each
+// row is formatted in a local buffer (the formatters may write scratch bytes past the text).
+void append_rows(std::string& text, std::span<const imu::ImuSample> samples, const ImuCsvColumns& c) {
+  constexpr std::size_t typical_row = 200;  // a full-column row is about 185 bytes
+  text.reserve(samples.size() * typical_row);
+  std::array<char, max_row> buf{};
   const std::array<bool, 3> si_on{c.accel_si, c.gyro_si, c.mag_si};
   const std::array<bool, 3> raw_on{c.accel_raw, c.gyro_raw, c.mag_raw};
   for (const imu::ImuSample& s : samples) {
-    char* const row = p;
+    char* const row = buf.data();
+    char* p = row;
     const auto sep = [&] {
       if (p != row) *p++ = ',';
     };
@@ -73,12 +66,37 @@ void write_imu_csv(std::ostream& out, std::span<const imu::ImuSample> samples,
       p = detail::put_int(p, v);
     }
     *p++ = '\n';
-    if (static_cast<std::size_t>(p - begin) >= block) {
-      out.write(begin, p - begin);
-      p = begin;
-    }
+    text.append(row, p);
   }
-  out.write(begin, p - begin);
+}
+
+}  // namespace
+
+void write_imu_csv(std::ostream& out, std::span<const imu::ImuSample> samples,
+                   const ImuCsvColumns& c) {
+  // Header: the selected columns in imu_csv_columns order.
+  const std::array<bool, imu_csv_columns.size()> on{
+      c.index,     c.t_s,       c.accel_si,  c.accel_si,  c.accel_si,  c.gyro_si,
+      c.gyro_si,   c.gyro_si,   c.mag_si,    c.mag_si,    c.mag_si,    c.accel_raw,
+      c.accel_raw, c.accel_raw, c.gyro_raw,  c.gyro_raw,  c.gyro_raw,  c.mag_raw,
+      c.mag_raw,   c.mag_raw,   c.flags,     c.sram_address, c.line};
+  std::string header;
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    if (!on[i]) continue;
+    if (!header.empty()) header += ',';
+    header += imu_csv_columns[i];
+  }
+  header += '\n';
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  // Rows in chunks of about 1 MiB of text, formatted on worker threads, written in order
+  // (bbx/parse/ordered_writer.hpp): the same bytes as one sequential pass.
+  constexpr std::size_t rows_per_chunk = 8192;
+  OrderedWriter writer(out);
+  for (std::size_t b = 0; b < samples.size(); b += rows_per_chunk) {
+    const auto rows = samples.subspan(b, std::min(rows_per_chunk, samples.size() - b));
+    writer.submit([rows, &c](std::string& text) { append_rows(text, rows, c); });
+  }
+  writer.finish();
 }
 
 void write_imu_csv(std::ostream& out, const ParseResult& r) {

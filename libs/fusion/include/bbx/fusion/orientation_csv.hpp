@@ -4,7 +4,9 @@
 // quaternion components with 15 (about full double precision in [-1, 1]), angles with 9.
 #include <ostream>
 
-#include <fmt/format.h>
+#include <vector>
+
+#include <bbx/parse/ordered_writer.hpp>
 
 #include <bbx/fusion/fuse.hpp>
 
@@ -14,8 +16,9 @@ inline constexpr const char* orientation_csv_header =
     "index,t_s,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg";
 
 /// Incremental writer (for fuse()'s streaming form): header on construction, one line per
-/// write(), buffered; finish() flushes the rest (also done by the destructor, errors ignored
-/// there). Check the stream's state after finish().
+/// write(); lines are formatted in chunks on a worker thread and written in order
+/// (bbx/parse/ordered_writer.hpp). finish() writes the rest (also done by the destructor, errors
+/// ignored there). Check the stream's state after finish().
 class OrientationCsvWriter {
  public:
   explicit OrientationCsvWriter(std::ostream& out);
@@ -24,10 +27,10 @@ class OrientationCsvWriter {
   ~OrientationCsvWriter();
   void write(const OrientationSample& s);
   void finish();
-
  private:
-  std::ostream& out_;
-  fmt::memory_buffer buf_;
+  void submit_pending();
+  std::vector<OrientationSample> pending_;
+  parse::OrderedWriter writer_;
 };
 
 /// Writes the header line and one line per sample ("\n" line ends).
