@@ -72,7 +72,7 @@ nlohmann::json params_json(const NavParams& p) {
 #define BBX_NAV_P(name) j[#name] = p.name
   BBX_NAV_P(block_samples); BBX_NAV_P(gyro_noise_rads_rthz); BBX_NAV_P(accel_noise_mps2_rthz);
   BBX_NAV_P(gyro_bias_walk_rads_rts); BBX_NAV_P(accel_bias_walk_mps2_rts); BBX_NAV_P(gyro_scale_uncertainty);
-  BBX_NAV_P(earth_rotation); BBX_NAV_P(initial_tilt_sigma_deg); BBX_NAV_P(initial_heading_sigma_deg);
+  BBX_NAV_P(earth_rotation); BBX_NAV_P(forward_samples); BBX_NAV_P(initial_tilt_sigma_deg); BBX_NAV_P(initial_heading_sigma_deg);
   BBX_NAV_P(initial_velocity_sigma_mps); BBX_NAV_P(initial_gyro_bias_sigma_rads); BBX_NAV_P(initial_accel_bias_sigma_mps2);
   BBX_NAV_P(init_window_s); BBX_NAV_P(gps_uere_m); BBX_NAV_P(gps_min_position_sigma_m);
   BBX_NAV_P(gps_error_correlation_s); BBX_NAV_P(gps_white_sigma_m);
