@@ -50,6 +50,12 @@ TEST_P(Drives, AccuracyAgainstTruth) {
   const double ba_err = (r.smoothed[last].accel_bias_body_mps2 - ba_true).norm();
   std::cout << "bias error: gyro " << bg_err * 180.0 / 3.14159265358979 << " dps, accel " << ba_err << " m/s^2\n";
   EXPECT_LE(bg_err, 0.02 / 57.3);  // 0.02 dps
+  // The yaw-rate column of the gyro scale / misalignment error, body frame: B S B' - I.
+  const Eigen::Matrix3d& B = d.scenario.body_from_mpu;
+  const Eigen::Vector3d kz_true = (B * d.sim.errors.gyro.scale_misalignment * B.transpose() - Eigen::Matrix3d::Identity()).col(2);
+  std::cout << "gyro yaw column: estimate " << r.gyro_yaw_column.transpose() << " +- " << r.gyro_yaw_column_sigma.transpose()
+            << ", truth " << kz_true.transpose() << "\n";
+  for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(r.gyro_yaw_column[k] - kz_true[k]), 3.0 * r.gyro_yaw_column_sigma[k]);
   EXPECT_LE(ba_err, 0.1);
 }
 

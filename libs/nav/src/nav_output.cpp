@@ -55,6 +55,8 @@ nlohmann::json summary_json(const NavResult& r, const Eigen::Matrix3d& body_from
     j["reference_field"] = nullptr;
   if (!r.smoothed.empty())
     j["biases"] = {{"start", bias_json(r.smoothed.front(), mpu_from_body)}, {"end", bias_json(r.smoothed.back(), mpu_from_body)}};
+  const auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+  j["gyro_yaw_column_body"] = {{"value", vec(r.gyro_yaw_column)}, {"sigma", vec(r.gyro_yaw_column_sigma)}};
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& c : r.counts) counts[c.name] = {{"accepted", c.accepted}, {"rejected", c.rejected}};
   j["measurements"] = counts;

@@ -122,6 +122,8 @@ NavResult navigate(const NavInput& input, const NavParams& params) {
   r.pulse_samples = s.pulse_samples;
   for (const auto& node : fwd.nodes) r.rest_blocks += node.rest ? 1 : 0;
   r.smoother_fallbacks = sm.fallbacks;
+  r.gyro_yaw_column = sm.nodes[0].gyro_kz;
+  r.gyro_yaw_column_sigma = sm.gyro_kz_var.cwiseMax(0.0).cwiseSqrt();
   if (sm.fallbacks > 0)
     s.warnings.push_back(fmt::format("smoother: {} blocks kept the forward estimate (singular prediction covariance)", sm.fallbacks));
   r.warnings = std::move(s.warnings);

@@ -86,6 +86,7 @@ struct ForwardRun {
 struct SmoothedRun {
   std::vector<Nominal> nodes;
   std::vector<OutputCov> cov;
+  Vec3 gyro_kz_var = Vec3::Zero();  ///< of the first node (a random constant: the whole run's)
   std::size_t fallbacks = 0;
 };
 [[nodiscard]] SmoothedRun run_smoother(const Prepared& in, const NavParams& params, const ForwardRun& fwd);

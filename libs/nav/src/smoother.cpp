@@ -38,6 +38,7 @@ SmoothedRun run_smoother(const Prepared& in, const NavParams& prm, const Forward
     p_next = 0.5 * (p + p.transpose());
     out.cov[k] = OutputCov::of(p_next);
   }
+  out.gyro_kz_var = p_next.diagonal().segment<3>(ikz);
   return out;
 }
 

@@ -79,6 +79,10 @@ struct NavResult {
   std::size_t pulse_samples = 0;
   std::size_t rest_blocks = 0;
   std::size_t smoother_fallbacks = 0;  ///< blocks where the gain could not be computed
+  /// Smoothed gyro error per unit of body yaw rate (body frame; w_meas = w + b_g + k w_z: the
+  /// uncalibrated scale / misalignment column a car excites) and its 1-sigma.
+  Eigen::Vector3d gyro_yaw_column = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_yaw_column_sigma = Eigen::Vector3d::Zero();
   std::vector<std::string> warnings;
 };
 
