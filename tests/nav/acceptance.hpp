@@ -21,6 +21,10 @@ inline void expect_acceptance_1(const Metrics& m, double gps_rms) {
   EXPECT_LE(m.speed_rms_kmh, 0.3);
   EXPECT_LE(m.speed_max_kmh, 1.0);
   EXPECT_LE(m.position_rms_m, std::max(3.0, gps_rms));
+  // The reported horizontal sigma must not understate the error: a white receiver model reported
+  // 0.4 m against 1.5-3.5 m errors. One drive holds about one sample of the 30 s receiver error,
+  // so the check is a factor of 3, not a chi-square bound.
+  EXPECT_LE(m.position_rms_m, 3.0 * m.position_sigma_rms_m);
 }
 
 }  // namespace navtest

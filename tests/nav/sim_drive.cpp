@@ -123,7 +123,7 @@ Metrics compare(const bbx::sim::Scenario& scenario, const std::vector<bbx::sim::
   Metrics m;
   const auto& g = scenario.gps;
   const bbx::nav::LocalFrame truth_frame(g.origin_lat_deg, g.origin_lon_deg, g.origin_alt_m);
-  double r2 = 0, p2 = 0, h2 = 0, s2 = 0, x2 = 0, nees = 0, t_first = -1, t_last = 0;
+  double r2 = 0, p2 = 0, h2 = 0, s2 = 0, x2 = 0, sx2 = 0, nees = 0, t_first = -1, t_last = 0;
   std::size_t n = 0, inside = 0;
   for (std::size_t i = 0; i < est.size() && i < truth.size(); ++i) {
     const auto& t = truth[i];
@@ -135,6 +135,7 @@ Metrics compare(const bbx::sim::Scenario& scenario, const std::vector<bbx::sim::
     const Eigen::Vector3d pos = truth_frame.ned_m(e.lat_deg, e.lon_deg, e.alt_m);
     const double dx = (pos - t.position_ned_m).head<2>().norm();
     r2 += dr * dr; p2 += dp * dp; h2 += dh * dh; s2 += ds * ds; x2 += dx * dx;
+    sx2 += e.horizontal_position_sigma_m * e.horizontal_position_sigma_m;
     m.roll_max_deg = std::max(m.roll_max_deg, std::abs(dr));
     m.pitch_max_deg = std::max(m.pitch_max_deg, std::abs(dp));
     m.heading_max_deg = std::max(m.heading_max_deg, std::abs(dh));
@@ -155,6 +156,7 @@ Metrics compare(const bbx::sim::Scenario& scenario, const std::vector<bbx::sim::
   m.heading_rms_deg = std::sqrt(h2 / k);
   m.speed_rms_kmh = std::sqrt(s2 / k);
   m.position_rms_m = std::sqrt(x2 / k);
+  m.position_sigma_rms_m = std::sqrt(sx2 / k);
   m.nees_mean = nees / k;
   m.nees_inside_95 = static_cast<double>(inside) / k;
   m.window_s = t_first < 0 ? 0.0 : t_last - t_first;
@@ -214,10 +216,10 @@ double gps_position_rms_m(const Drive& d, double t_from_s) {
 
 std::string describe(const std::string& name, const Metrics& m) {
   return fmt::format("{}: roll {:.2f}/{:.2f} pitch {:.2f}/{:.2f} heading {:.2f}/{:.2f} deg (rms/max); "
-                     "speed {:.3f}/{:.3f} km/h; pos {:.2f} m rms; NEES mean {:.2f}, {:.1f} % <= chi2_95",
+                     "speed {:.3f}/{:.3f} km/h; pos {:.2f} m rms (sigma {:.2f}); NEES mean {:.2f}, {:.1f} % <= chi2_95",
                      name, m.roll_rms_deg, m.roll_max_deg, m.pitch_rms_deg, m.pitch_max_deg,
                      m.heading_rms_deg, m.heading_max_deg, m.speed_rms_kmh, m.speed_max_kmh,
-                     m.position_rms_m, m.nees_mean, 100.0 * m.nees_inside_95);
+                     m.position_rms_m, m.position_sigma_rms_m, m.nees_mean, 100.0 * m.nees_inside_95);
 }
 
 }  // namespace navtest

@@ -33,6 +33,7 @@ struct Metrics {
   double heading_rms_deg = 0, heading_max_deg = 0;
   double speed_rms_kmh = 0, speed_max_kmh = 0;
   double position_rms_m = 0;
+  double position_sigma_rms_m = 0;  ///< RMS of the reported horizontal position sigma
   double nees_mean = 0;           ///< attitude NEES averaged over samples (expected 3)
   double nees_inside_95 = 0;      ///< fraction of samples with NEES <= chi2(3, 0.95) = 7.815
   double window_s = 0;            ///< time span the metrics cover

@@ -30,8 +30,8 @@ Cov process_noise(const Prepared& in, const NavParams& prm, const NoiseInputs& n
     Q(ibg + k, ibg + k) = prm.gyro_bias_walk_rads_rts * prm.gyro_bias_walk_rads_rts * T;
     Q(iba + k, iba + k) = prm.accel_bias_walk_mps2_rts * prm.accel_bias_walk_mps2_rts * T;
   }
-  // First-order Gauss-Markov: Q = sigma^2 (1 - exp(-2T/tau)) keeps the variance at sigma^2
-  // (BrownHwang2012 ch. 2, first-order Gauss-Markov; the error as a state: Petovello2009).
+  // Q = sigma^2 (1 - exp(-2T/tau)) keeps a first-order Gauss-Markov variance at sigma^2
+  // (BrownHwang2012 ch. 2); the receiver error as a state: Petovello2009.
   const double d = gps_decay(prm, T), sh = in.gps_error_sigma_h_m, sv = in.gps_error_sigma_v_m;
   Q(igps, igps) = Q(igps + 1, igps + 1) = sh * sh * (1.0 - d * d);
   Q(igps + 2, igps + 2) = sv * sv * (1.0 - d * d);
