@@ -287,47 +287,5 @@ TEST(ImuCsv, ReaderRejectsWithLineAndColumn) {
   }
 }
 
-// A body over 4 MiB is read in two halves on two threads: every row must come back with its
-// known values in file order, and the error reported must be the first bad line in the file.
-TEST(ImuCsv, LargeTableReadInTwoHalvesKeepsOrderAndTheFirstError) {
-  constexpr std::size_t n = 200000;  // about 5.6 MB
-  std::string text = "index,t_s,gx_rads,gy_rads,gz_rads\n";
-  for (std::size_t i = 0; i < n; ++i)
-    text += fmt::format("{},{:.2f},{},{},{}\n", i, 0.01 * static_cast<double>(i), 1e-3 * static_cast<double>(i % 1000), -0.5, static_cast<double>(i % 7));
-  ASSERT_GT(text.size(), std::size_t{4} << 20);
-  const ImuCsvTable t = read_imu_csv(text, "big.csv");
-  ASSERT_EQ(t.samples.size(), n);
-  for (std::size_t i = 0; i < n; ++i) {
-    ASSERT_EQ(t.samples[i].index, i);
-    ASSERT_EQ(t.samples[i].t_s, std::stod(fmt::format("{:.2f}", 0.01 * static_cast<double>(i))));
-    ASSERT_EQ(t.samples[i].gyro_rads.x(), 1e-3 * static_cast<double>(i % 1000));
-    ASSERT_EQ(t.samples[i].gyro_rads.z(), static_cast<double>(i % 7));
-  }
-  // Row r is on line r + 2. Break one row in the back half, then one in the front half too.
-  const auto break_row = [](std::string& csv, std::size_t r) {
-    std::size_t at = 0;
-    for (std::size_t k = 0; k < r + 1; ++k) at = csv.find('\n', at) + 1;  // start of row r
-    csv[csv.find(',', at) + 1] = 'x';
-  };
-  std::string bad = text;
-  break_row(bad, 150000);
-  try {
-    (void)read_imu_csv(bad, "big.csv");
-    FAIL();
-  } catch (const CsvError& e) {
-    EXPECT_EQ(e.line(), 150002u) << e.what();
-  }
-  break_row(bad, 7);
-  try {
-    (void)read_imu_csv(bad, "big.csv");
-    FAIL();
-  } catch (const CsvError& e) {
-    EXPECT_EQ(e.line(), 9u) << e.what();
-  }
-  // Without the final line feed the last row is still read.
-  text.pop_back();
-  EXPECT_EQ(read_imu_csv(text, "big.csv").samples.size(), n);
-}
-
 }  // namespace
 }  // namespace bbx::parse

@@ -3,7 +3,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <optional>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -50,13 +49,11 @@ std::string read_all(int fd, const std::string& name, std::uint64_t expected,
                      std::uint64_t max_bytes) {
   std::string bytes;
   constexpr std::size_t chunk = 1 << 16;
-  std::optional<parse::BackHalfPrefault> prefault;
   if (expected > 0) {
     // Room for the whole file plus the chunk of the read that finds the end, so the buffer is
     // never regrown (a regrowth copies it and holds it twice).
     bytes.reserve(static_cast<std::size_t>(expected) + chunk);
-    parse::advise_huge_pages(bytes.data(), bytes.capacity());  // hints (huge_pages.hpp)
-    prefault.emplace(bytes.data(), bytes.capacity());
+    parse::advise_huge_pages(bytes.data(), bytes.capacity());  // a hint (huge_pages.hpp)
   }
   std::size_t used = 0;
   for (;;) {

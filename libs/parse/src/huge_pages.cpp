@@ -37,28 +37,4 @@ char* release_pages(char* data, std::size_t bytes) noexcept {
 #endif
 }
 
-BackHalfPrefault::BackHalfPrefault(void* data, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
-  if (bytes < 8 * huge || std::thread::hardware_concurrency() < 2) return;
-  const auto begin = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t a = (begin + bytes / 2 + huge - 1) & ~(huge - 1);
-  const std::uintptr_t e = (begin + bytes) & ~(huge - 1);
-  if (e <= a) return;
-  thread_ = std::thread([a, e] {
-    // In 2 MiB steps: an unsupported kernel (EINVAL) stops at the first.
-    for (std::uintptr_t p = a; p < e; p += huge)
-      if (madvise(reinterpret_cast<void*>(p), huge, MADV_POPULATE_WRITE) != 0) return;
-  });
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
-
-BackHalfPrefault::~BackHalfPrefault() {
-  if (thread_.joinable()) thread_.join();
-}
-
 }  // namespace bbx::parse
-

@@ -8,9 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <exception>
 #include <optional>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -44,76 +42,17 @@ class Reader {
     header(line);
     ImuCsvTable t;
     t.has = has_;
+    // One allocation (every later line is a row), huge pages hinted: no regrowth copies.
     // pos_ is past the end when the header was the last line without a terminator.
-    const std::size_t body_begin = std::min(pos_, in_.size());
-    const std::string_view body = in_.substr(body_begin);
-    // A large body is read in two halves at a line boundary, the back half on a second thread
-    // (each row is independent). The first error in file order is the one reported, as in one
-    // pass: the front half's if it has one, else the back half's.
-    std::size_t split = body.size();
-    if (body.size() >= parallel_min_bytes && std::thread::hardware_concurrency() >= 2) {
-      const std::size_t lf = body.find('\n', body.size() / 2);
-      if (lf != std::string_view::npos && lf + 1 < body.size()) split = lf + 1;
-    }
-    const std::string_view front = body.substr(0, split), back = body.substr(split);
-    const auto front_rows = static_cast<std::size_t>(std::count(front.begin(), front.end(), '\n'));
-    const auto back_rows = static_cast<std::size_t>(std::count(back.begin(), back.end(), '\n')) + 1;
-    // One allocation for every row (no regrowth copies), huge pages hinted, the back half
-    // prefaulted on another thread while this one constructs the front.
-    const std::size_t n_rows = body.empty() ? 0 : front_rows + back_rows;
-    t.samples.reserve(n_rows);
+    const std::string_view body = pos_ < in_.size() ? in_.substr(pos_) : std::string_view{};
+    const auto rows = static_cast<std::size_t>(std::count(body.begin(), body.end(), '\n')) + 1;
+    t.samples.reserve(rows);
     advise_huge_pages(t.samples.data(), t.samples.capacity() * sizeof(imu::ImuSample));
-    {
-      const BackHalfPrefault prefault(t.samples.data(), t.samples.capacity() * sizeof(imu::ImuSample));
-      t.samples.resize(n_rows);
-    }
-    if (split == body.size()) {
-      t.samples.resize(rows(body, 1, t.samples.data()));
-      return t;
-    }
-    Reader back_reader(*this, back);
-    std::exception_ptr back_error;
-    std::size_t back_used = 0;
-    std::thread worker([&] {
-      try {
-        back_used = back_reader.rows(back, 1 + front_rows, t.samples.data() + front_rows);
-      } catch (...) {
-        back_error = std::current_exception();
-      }
-    });
-    std::exception_ptr front_error;
-    try {
-      (void)Reader(*this, front).rows(front, 1, t.samples.data());
-    } catch (...) {
-      front_error = std::current_exception();
-    }
-    worker.join();
-    if (front_error) std::rethrow_exception(front_error);
-    if (back_error) std::rethrow_exception(back_error);
-    t.samples.resize(front_rows + back_used);
+    while (next(line, no)) row(line, no, t.samples.emplace_back());
     return t;
   }
 
  private:
-  // Bodies under this are read in one pass (a thread costs more than it saves).
-  static constexpr std::size_t parallel_min_bytes = std::size_t{4} << 20;
-
-  // The header state of `other`, reading `part` (a run of whole rows).
-  Reader(const Reader& other, std::string_view part) : Reader(other) {
-    in_ = part;
-    pos_ = 0;
-  }
-
-  // Reads the rows of `part` (line numbers after `line_before`) into out[0..); returns how many.
-  std::size_t rows(std::string_view part, std::size_t line_before, imu::ImuSample* out) {
-    in_ = part;
-    pos_ = 0;
-    std::size_t no = line_before, n = 0;
-    std::string_view line;
-    while (next(line, no)) row(line, no, out[n++]);
-    return n;
-  }
-
   [[noreturn]] void fail(std::size_t line, std::size_t column, std::string msg) const {
     throw CsvError(std::string(source_), line, column, std::move(msg));
   }

@@ -5,7 +5,6 @@
 // depends on it. On this project's VM every 4 KiB page fault is a costly exit to the hypervisor;
 // measured gain: bench/README.md.
 #include <cstddef>
-#include <thread>
 
 namespace bbx::parse {
 
@@ -16,22 +15,5 @@ void advise_huge_pages(void* data, std::size_t bytes) noexcept;
 /// will not read there again; returns the end of the released part (`data` if none), where the
 /// next call should start. Lowers the peak memory of a parse that owns its input.
 char* release_pages(char* data, std::size_t bytes) noexcept;
-
-/// Populates the back half of a fresh buffer [data, data + bytes) on a second thread
-/// (madvise(MADV_POPULATE_WRITE): the kernel maps and zero-fills its pages, contents of pages
-/// already present are untouched) while the caller fills the buffer from the front, so the
-/// page zeroing of a large new buffer, a third of bbx-fuse's time on this VM, is shared by two
-/// cores. A hint: nothing is started for buffers under 16 MiB or on one core, and no result
-/// depends on it. The destructor joins the thread. Measured gain: bench/README.md.
-class BackHalfPrefault {
- public:
-  BackHalfPrefault(void* data, std::size_t bytes);
-  BackHalfPrefault(const BackHalfPrefault&) = delete;
-  BackHalfPrefault& operator=(const BackHalfPrefault&) = delete;
-  ~BackHalfPrefault();
-
- private:
-  std::thread thread_;
-};
 
 }  // namespace bbx::parse
