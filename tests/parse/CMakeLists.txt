@@ -12,6 +12,7 @@ add_executable(bbx_parse_tests
   owned_input_test.cpp
   gps_fix_time_test.cpp
   ordered_writer_test.cpp
+  gps_utc_test.cpp
 )
 target_link_libraries(bbx_parse_tests PRIVATE bbx::parse fmt::fmt GTest::gtest GTest::gtest_main)
 # decimal_test and imu_csv_test check internal fast paths against their plain references;

@@ -5,6 +5,7 @@
 #include <bbx/parse/grammar.hpp>
 #include <bbx/parse/records.hpp>
 
+#include "gps_decode.hpp"
 #include "section_logs.hpp"
 
 namespace {
@@ -21,7 +22,8 @@ GpsRecord record(std::string utc, std::optional<std::int64_t> rmc, std::optional
                  std::optional<std::int64_t> pps_offset_us = {}) {
   GpsRecord r;
   r.text[*bbx::parse::field_index(bbx::parse::gps_record_fields, "utc_time") - bbx::parse::gps_first_text_field] =
-      std::move(utc);
+      utc;
+  r.utc = bbx::parse::detail::decode_nmea_utc("010126", utc);  // as finish_gps decodes it
   GpsStamps s;
   s.rmc_sample = rmc;
   s.gga_sample = rmc ? std::optional<std::int64_t>(*rmc + 9) : std::nullopt;  // later: not the first

@@ -1,5 +1,5 @@
 // UTC of the sample clock: every valid GPS record pairs its fix time on the IMU time base
-// (parse: fix_t_s) with its RMC date and time; a line through them maps t_s to UTC, its residual
+// (parse: fix_t_s) with its RMC date and time (parse: utc); a line through them maps t_s to UTC, its residual
 // and the fix-time error are the mapping's error.
 #include <algorithm>
 #include <chrono>
@@ -14,34 +14,11 @@ namespace bbx::event::detail {
 
 namespace {
 
-long long days_from_civil(int y, int m, int d) {
-  const std::chrono::year_month_day ymd{std::chrono::year{y}, std::chrono::month{static_cast<unsigned>(m)},
-                                        std::chrono::day{static_cast<unsigned>(d)}};
-  return std::chrono::sys_days{ymd}.time_since_epoch().count();
-}
-
 void civil_from_days(long long z, int& y, int& m, int& d) {
   const std::chrono::year_month_day ymd{std::chrono::sys_days{std::chrono::days{z}}};
   y = static_cast<int>(ymd.year());
   m = static_cast<int>(static_cast<unsigned>(ymd.month()));
   d = static_cast<int>(static_cast<unsigned>(ymd.day()));
-}
-
-std::optional<double> epoch_s(std::string_view time, std::string_view date) {
-  if (time.size() < 6 || date.size() != 6) return std::nullopt;
-  try {
-    const int hh = std::stoi(std::string(time.substr(0, 2)));
-    const int mm = std::stoi(std::string(time.substr(2, 2)));
-    const double ss = std::stod(std::string(time.substr(4)));
-    const int dd = std::stoi(std::string(date.substr(0, 2)));
-    const int mo = std::stoi(std::string(date.substr(2, 2)));
-    const int yy = std::stoi(std::string(date.substr(4, 2)));
-    if (hh > 23 || mm > 59 || ss >= 61.0 || dd < 1 || dd > 31 || mo < 1 || mo > 12) return std::nullopt;
-    const auto days = days_from_civil(2000 + yy, mo, dd);
-    return static_cast<double>(days) * 86400.0 + hh * 3600.0 + mm * 60.0 + ss;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 }  // namespace
@@ -54,14 +31,12 @@ UtcMap map_utc(std::span<const parse::GpsRecord> gps) {
   std::vector<Point> pts;
   auto best = parse::FixTimeSource::none;
   for (const auto& r : gps) {
-    if (!r.valid_fix || !r.fix_t_s || !std::isfinite(*r.fix_t_s)) continue;
-    const auto e = epoch_s(r.raw("utc_time"), r.raw("date"));
-    if (!e) continue;
+    if (!r.valid_fix || !r.fix_t_s || !std::isfinite(*r.fix_t_s) || !r.utc) continue;
     if (best == parse::FixTimeSource::none || r.fix_time_source < best) {
       best = r.fix_time_source;
       pts.clear();
     }
-    if (r.fix_time_source == best) pts.push_back({*r.fix_t_s, *e, r.fix_t_sigma_s});
+    if (r.fix_time_source == best) pts.push_back({*r.fix_t_s, r.utc->epoch_s(), r.fix_t_sigma_s});
   }
   UtcMap m;
   if (pts.empty()) return m;

@@ -145,7 +145,7 @@ void write_gps_csv(std::ostream& out, const ParseResult& r) {
   for (std::size_t k = gps_first_text_field; k < gps_record_fields.size(); ++k) {
     out << ",raw_" << gps_record_fields[k].name;
   }
-  out << ",flags,line\n";
+  out << ",flags,line,utc_epoch_s,fix_t_s,fix_t_sigma_s,fix_time_source\n";
   std::string line;
   for (const GpsRecord& g : r.gps.records) {
     line.clear();
@@ -169,7 +169,13 @@ void write_gps_csv(std::ostream& out, const ParseResult& r) {
       line.push_back(',');
       line += t;  // tokens cannot contain ',' or spaces (dump-format.md section 4)
     }
-    fmt::format_to(it, ",{},{}\n", g.flags, g.line);
+    fmt::format_to(it, ",{},{},", g.flags, g.line);
+    // The decoded RMC UTC and the fix time the analyses use (docs/dump-format.md "GPS fix time").
+    if (g.utc) fmt::format_to(it, "{:.3f}", g.utc->epoch_s());
+    line.push_back(',');
+    if (g.fix_t_s) fmt::format_to(it, "{:.6f},{:.6f}", *g.fix_t_s, g.fix_t_sigma_s);
+    else line.push_back(',');
+    fmt::format_to(it, ",{}\n", id(g.fix_time_source));
     out << line;
   }
 }

@@ -1,6 +1,7 @@
 #include "gps_decode.hpp"
 
 #include <charconv>
+#include <chrono>
 #include <cstddef>
 
 namespace bbx::parse::detail {
@@ -50,6 +51,35 @@ std::optional<double> decode_nmea_angle(std::string_view value, std::string_view
   if (hemi[0] == positive) return v;
   if (hemi[0] == negative) return -v;
   return std::nullopt;
+}
+
+namespace {
+
+std::optional<int> two_digits(std::string_view s, std::size_t at) {
+  if (s.size() < at + 2 || s[at] < '0' || s[at] > '9' || s[at + 1] < '0' || s[at + 1] > '9')
+    return std::nullopt;
+  return (s[at] - '0') * 10 + (s[at + 1] - '0');
+}
+
+}  // namespace
+
+std::optional<UtcStamp> decode_nmea_utc(std::string_view date, std::string_view time) {
+  if (date.size() != 6 || time.size() < 6 || (time.size() > 6 && time[6] != '.')) return std::nullopt;
+  const auto dd = two_digits(date, 0), mo = two_digits(date, 2), yy = two_digits(date, 4);
+  const auto hh = two_digits(time, 0), mi = two_digits(time, 2);
+  const auto ss = decode_nmea_number(time.substr(4));
+  if (!dd || !mo || !yy || !hh || !mi || !ss || time[4] == '-') return std::nullopt;
+  const std::chrono::year_month_day ymd{std::chrono::year{2000 + *yy},
+                                        std::chrono::month{static_cast<unsigned>(*mo)},
+                                        std::chrono::day{static_cast<unsigned>(*dd)}};
+  if (!ymd.ok() || *hh > 23 || *mi > 59 || *ss >= 61.0) return std::nullopt;
+  UtcStamp u;
+  u.year = 2000 + *yy;
+  u.month = *mo;
+  u.day = *dd;
+  u.second_of_day = *hh * 3600.0 + *mi * 60.0 + *ss;
+  u.days_since_1970 = std::chrono::sys_days{ymd}.time_since_epoch().count();
+  return u;
 }
 
 }  // namespace bbx::parse::detail

@@ -4,6 +4,8 @@
 #include <optional>
 #include <string_view>
 
+#include <bbx/parse/records.hpp>
+
 namespace bbx::parse::detail {
 
 /// Plain decimal number as NMEA prints it: -?digits(.digits)?
@@ -14,5 +16,9 @@ namespace bbx::parse::detail {
 [[nodiscard]] std::optional<double> decode_nmea_angle(std::string_view value, std::string_view hemi,
                                                       int degree_digits, char positive,
                                                       char negative);
+
+/// RMC date ddmmyy and time hhmmss(.sss) to a UtcStamp; nullopt if either is malformed or out of
+/// range (month 1..12, day within the month, hh < 24, mm < 60, ss < 61).
+[[nodiscard]] std::optional<UtcStamp> decode_nmea_utc(std::string_view date, std::string_view time);
 
 }  // namespace bbx::parse::detail

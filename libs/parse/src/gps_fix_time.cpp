@@ -19,19 +19,6 @@ constexpr double kUnknownLatencySigmaS = 0.2887;  // 1 s / sqrt(12)
 // At least this many PPS records to measure the latency of this dump's receiver.
 constexpr std::size_t kMinLatencyRecords = 3;
 
-// Fraction of the second in hhmmss.sss (a 1 Hz receiver gives .000); nullopt if malformed.
-std::optional<double> second_fraction(std::string_view utc) {
-  if (utc.size() < 6) return std::nullopt;
-  const auto dot = utc.find('.');
-  if (dot == std::string_view::npos) return utc.size() == 6 ? std::optional<double>(0.0) : std::nullopt;
-  double f = 0.0, scale = 0.1;
-  for (std::size_t i = dot + 1; i < utc.size(); ++i, scale *= 0.1) {
-    if (utc[i] < '0' || utc[i] > '9') return std::nullopt;
-    f += (utc[i] - '0') * scale;
-  }
-  return f;
-}
-
 // The earliest sentence stamp of the epoch (sample number).
 std::optional<std::int64_t> first_stamp(const GpsStamps& s) {
   std::optional<std::int64_t> best;
@@ -70,9 +57,10 @@ void assign_fix_times(std::vector<GpsRecord>& gps, int format_version,
   std::vector<double> latency;
   for (GpsRecord& r : gps) {
     if (!r.stamps || !r.stamps->pps_sample || !r.stamps->pps_offset_us) continue;
-    const auto frac = second_fraction(r.raw("utc_time"));
-    if (!frac) continue;
-    r.fix_t_s = t_of(*r.stamps->pps_sample) + static_cast<double>(*r.stamps->pps_offset_us) * 1e-6 + *frac;
+    if (!r.utc) continue;
+    // The fix holds at the second's fraction after the PPS edge (a 1 Hz receiver gives .000).
+    const double frac = r.utc->second_of_day - std::floor(r.utc->second_of_day);
+    r.fix_t_s = t_of(*r.stamps->pps_sample) + static_cast<double>(*r.stamps->pps_offset_us) * 1e-6 + frac;
     r.fix_t_sigma_s = kPpsSigmaS;
     r.fix_time_source = FixTimeSource::pps;
     if (const auto f = first_stamp(*r.stamps)) latency.push_back(t_of(*f) - *r.fix_t_s);

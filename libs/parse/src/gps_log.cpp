@@ -55,6 +55,11 @@ void finish_gps(ParseResult& r, std::vector<GpsRecord> gps, std::size_t end_line
     number("vdop", rec.vdop);
     number("speed_kmh", rec.speed_kmh);
     number("altitude", rec.altitude_m);
+    // Before its first fix a receiver may send the time without the date: no stamp, no warning.
+    if (!txt("date").empty() && !txt("utc_time").empty()) {
+      rec.utc = decode_nmea_utc(txt("date"), txt("utc_time"));
+      if (!rec.utc) warn(decode_nmea_utc(txt("date"), "000000") ? "utc_time" : "date");
+    }
     if (!txt("satellites").empty()) {
       // NMEA zero-pads the satellite count ("09"): digits only, at most 2.
       const std::string& sat = txt("satellites");

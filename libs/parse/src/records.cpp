@@ -47,6 +47,16 @@ std::string_view to_string(FixTimeSource s) {
   return "none";
 }
 
+std::string_view id(FixTimeSource s) {
+  switch (s) {
+    case FixTimeSource::pps: return "pps";
+    case FixTimeSource::sentence_stamp: return "sentence_stamp";
+    case FixTimeSource::record_stamp: return "record_stamp";
+    case FixTimeSource::none: break;
+  }
+  return "none";
+}
+
 std::string_view GpsRecord::raw(std::string_view name) const {
   const auto idx = field_index(gps_record_fields, name);
   if (!idx || *idx < gps_first_text_field) return {};

@@ -91,8 +91,20 @@ inline constexpr double format1_record_fix_delay_sigma_s = 0.015;
 
 /// "PPS", "sentence stamps", "record stamps" or "none".
 [[nodiscard]] std::string_view to_string(FixTimeSource s);
+/// Machine identifier (gps.csv): pps, sentence_stamp, record_stamp, none.
+[[nodiscard]] std::string_view id(FixTimeSource s);
 
 /// One GPS message (gps_dados, B.1 lines 321-340) with its decoded values.
+/// The RMC date and UTC time of a g record, decoded once (the only place bbx reads them).
+/// NMEA gives a two-digit year: 20yy (the seed's receivers and firmware date from 2000 on).
+struct UtcStamp {
+  int year = 2000, month = 1, day = 1;
+  double second_of_day = 0.0;       ///< hh*3600 + mm*60 + ss.sss (ss < 61: a leap second)
+  std::int64_t days_since_1970 = 0;  ///< civil days from 1970-01-01
+  /// Seconds since 1970-01-01T00:00:00Z (leap seconds not counted, as POSIX time).
+  [[nodiscard]] double epoch_s() const { return static_cast<double>(days_since_1970) * 86400.0 + second_of_day; }
+};
+
 struct GpsRecord {
   std::uint32_t index = 0;
   std::uint32_t sram_address = 0;
@@ -110,6 +122,7 @@ struct GpsRecord {
   std::optional<double> hdop;
   std::optional<double> vdop;
   std::optional<int> satellites;
+  std::optional<UtcStamp> utc;                 ///< date + utc_time; nullopt if absent or malformed
   std::optional<double> t_s;                   ///< time of mpu_address on the IMU time base
   /// Time of the fix (the instant its position and speed hold) on the IMU time base, its 1-sigma
   /// error and where it comes from (docs/dump-format.md "GPS fix time"); nullopt if untimed.
