@@ -1,33 +1,11 @@
 #include <bbx/nav/gps_fix.hpp>
 
-#include <charconv>
-#include <string_view>
-
 #include <bbx/nav/geomagnetic.hpp>
 
 namespace bbx::nav {
 namespace {
 
 constexpr double mps_per_knot = 1852.0 / 3600.0;
-
-std::optional<int> digits(std::string_view s, std::size_t at, std::size_t n) {
-  if (s.size() < at + n) return std::nullopt;
-  int v = 0;
-  const auto r = std::from_chars(s.data() + at, s.data() + at + n, v);
-  if (r.ec != std::errc() || r.ptr != s.data() + at + n) return std::nullopt;
-  return v;
-}
-
-// RMC date ddmmyy and time hhmmss.sss -> decimal year (two-digit year: 20yy).
-std::optional<double> record_year(const parse::GpsRecord& r) {
-  const std::string_view date = r.raw("date"), time = r.raw("utc_time");
-  const auto dd = digits(date, 0, 2), mm = digits(date, 2, 2), yy = digits(date, 4, 2);
-  if (!dd || !mm || !yy || *mm < 1 || *mm > 12 || *dd < 1 || *dd > 31) return std::nullopt;
-  double sod = 0.0;
-  const auto hh = digits(time, 0, 2), mi = digits(time, 2, 2), ss = digits(time, 4, 2);
-  if (hh && mi && ss) sod = *hh * 3600.0 + *mi * 60.0 + *ss;
-  return decimal_year(2000 + *yy, *mm, *dd, sod);
-}
 
 }  // namespace
 
@@ -51,7 +29,8 @@ GpsFixes gps_fixes(std::span<const parse::GpsRecord> records) {
     f.hdop = r.hdop;
     f.vdop = r.vdop;
     f.satellites = r.satellites;
-    f.decimal_year = record_year(r);
+    // The RMC date + time as parse decoded them (parse::UtcStamp); for the field model only.
+    if (r.utc) f.decimal_year = decimal_year(r.utc->year, r.utc->month, r.utc->day, r.utc->second_of_day);
     f.line = r.line;
     out.fixes.push_back(f);
   }
