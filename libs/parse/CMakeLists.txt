@@ -21,6 +21,7 @@ add_library(bbx_parse
   src/imu_records.cpp
   src/named_fields.cpp
   src/ordered_writer.cpp
+  src/parse_verdict.cpp
   src/read_file.cpp
   src/record_fields.cpp
   src/records.cpp

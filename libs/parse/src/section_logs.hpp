@@ -1,7 +1,8 @@
 #pragma once
 // Internal: what happens to a section after its last line: the m header read into scales, time
 // base and trigger (imu_header.cpp), the records placed on the ring and converted (imu_log.cpp,
-// gps_log.cpp), and the checks across sections (cross_checks.cpp). Not installed.
+// gps_log.cpp), the checks across sections (cross_checks.cpp) and the parse's verdict
+// (parse_verdict.cpp). Not installed.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -46,6 +47,20 @@ void finish_events(ParseResult& r, std::vector<EventRecord> records, Diags& diag
 
 /// Checks between sections (l against the m header); warnings only.
 void cross_checks(ParseResult& r, Diags& diags);
+
+/// What the line pass saw of the dump's frame.
+struct InputFrame {
+  bool version_seen = false;   ///< a #[bbx N]# line
+  bool any_section = false;    ///< at least one section opened
+  bool end_seen = false;       ///< the #[end]# marker
+  std::size_t lines = 0;
+  std::size_t bytes = 0;
+};
+
+/// The end of a parse, after the section logs (parse_verdict.cpp): the cross-checks, whether the
+/// input is a dump at all (a version line or a section; docs/dump-format.md section 3), the end
+/// marker, and every diagnostic in line order (those without a line last).
+void finish_parse(ParseResult& r, Diags& diags, const InputFrame& frame);
 
 /// DiagFn (ring.hpp) reporting into `diags` for section s.
 [[nodiscard]] DiagFn section_diag_fn(Diags& diags, SectionId s);

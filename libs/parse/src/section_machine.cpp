@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <optional>
 #include <string>
 
@@ -96,26 +95,8 @@ class Parser {
       detail::finish_gps(r_, std::move(gps_), end_line_of_[sidx(SectionId::g)], trigger_pos, diags_);
     }
     if (seen_[sidx(SectionId::e)]) detail::finish_events(r_, std::move(events_), diags_);
-    detail::cross_checks(r_, diags_);
-    r_.is_dump = version_seen_ || std::any_of(seen_.begin(), seen_.end(), [](bool b) { return b; });
-    if (!r_.is_dump) {
-      diag(Severity::error, DiagKind::not_a_dump, 0, "", "",
-           in_.empty() ? std::string("empty input: not a dump")
-                       : fmt::format("no version line and no section in {} line(s), {} byte(s): "
-                                     "not a dump",
-                                     no, in_.size()));
-    } else if (!end_seen_) {
-      diag(Severity::warning, DiagKind::no_end_marker, 0, "", "",
-           "no end-of-dump marker #[end]#: the dump may be truncated");
-    }
-    r_.version_line_seen = version_seen_;
-    r_.end_marker_seen = end_seen_;
-    diags_.finish();
-    std::stable_sort(r_.diagnostics.begin(), r_.diagnostics.end(),
-                     [](const Diagnostic& a, const Diagnostic& b) {
-                       constexpr std::size_t last = std::numeric_limits<std::size_t>::max();
-                       return (a.line == 0 ? last : a.line) < (b.line == 0 ? last : b.line);
-                     });
+    detail::finish_parse(r_, diags_, {version_seen_, std::any_of(seen_.begin(), seen_.end(), [](bool b) { return b; }),
+                                      end_seen_, no, in_.size()});
   }
 
   void line(std::string_view t, std::size_t no) {
