@@ -12,10 +12,13 @@
 #include "events.h"
 #include "ext_eeprom.h"
 #include "gps.h"
+#include "lcd.h"
+#include "leds.h"
 #include "mpu9250.h"
 #include "power.h"
 #include "rollover.h"
 #include "spi_sram.h"
+#include "ui.h"
 
 namespace acq {
 
@@ -32,6 +35,25 @@ constexpr int16_t kInvalid = -32768;  // "no valid value" in a record (see READM
 constexpr int16_t kMagNotNew = -32767;
 constexpr uint8_t kImuAttempts = 5;
 constexpr int16_t kClipCounts = 32112;  // 98 % of full scale
+// LCD bytes per 10 ms sample while recording (none in samples with GPS work): about 8 us of CPU
+// per byte (Timer2 interrupt), so at most 0.4 % of a period; a full 84-byte redraw takes 0.21 s.
+constexpr uint8_t kLcdBytesPerSample = 4;
+
+// Samples recorded as 7 right-aligned ASCII digits, counted up per sample (no division while
+// sampling; the live status copies it to the LCD).
+void count_up(char* d) {
+  for (int8_t i = 6; i >= 0; --i) {
+    if (d[i] == ' ') {
+      d[i] = '1';
+      return;
+    }
+    if (d[i] != '9') {
+      ++d[i];
+      return;
+    }
+    d[i] = '0';
+  }
+}
 inline int16_t abs16(int16_t v) { return v == -32768 ? 32767 : (v < 0 ? int16_t(-v) : v); }
 
 void init_record() {
@@ -364,6 +386,8 @@ bool copy_to_eeprom() {
       out.print(F("eeprom copy: "));
       out.print(a >> 10);
       out.println(F(" kB"));
+      lcd::line(2, F("Copia EEPROM    kB"));
+      lcd::number(2, 13, a >> 10, 3);
     }
   }
   console::begin_line(failed ? 'E' : 'I');
@@ -412,6 +436,7 @@ void run() {
       out.print(twi::status_name(ms));
       out.println(F("): recording without it"));
     }
+    ui::lines(F("o1 Coleta de dados"), F("Calibrando..."), F("mantenha parado"));
     poweron_calibration();
   } else {
     console::error(F("imu: not available after retries: no samples can be recorded"));
@@ -420,6 +445,7 @@ void run() {
 
   if (imu_ok) {
     console::prompt(F("send S or press the centre button to start acquisition (x aborts)"));
+    ui::lines(F("o1 Coleta de dados"), F("Pronto para gravar"), F("Centro: inicia"), F("Esquerda: cancela"));
     console::Event e;
     bool go = false;
     while (true) {
@@ -429,13 +455,14 @@ void run() {
           go = true;
           break;
         }
-        if (e.kind == console::Kind::stop) break;
+        if (e.kind == console::Kind::stop || (e.kind == console::Kind::button && e.arg == console::kBtnLeft)) break;
       }
       gps::poll_idle();  // keep the fields current for the trigger record
       power::idle();
     }
     if (!go) {
       console::info(F("o1 aborted before start"));
+      ui::lines(F("o1 Coleta de dados"), F("cancelada"));
       mpu::data_ready_detach();
       return;
     }
@@ -449,8 +476,14 @@ void run() {
     float dv_max2 = 0;
     const int16_t lim_g = int16_t(int32_t(settings.lim_gyro_dps) * 164 / 10);  // 16.4 LSB/dps
     console::info(F("acquisition started"));
+    leds::set(leds::kEvent, false);
+    ui::status_begin();
+    lcd::flush();   // the frame is on the glass before sampling; from here a few bytes per sample
+    lcd::grant(0);
+    char count[8] = "      0";
     console::flush();
     gps::begin_recording();
+    leds::set(leds::kRecord, true);
     uint32_t addr = kMpuAreaStart;
     uint32_t written = 0;
     uint16_t post_left = 0;
@@ -536,17 +569,24 @@ void run() {
           op.trig_gps_addr = gps::stats.records ? gps::last_record_addr() : 0xFFFFFFFFUL;
           strncpy(op.crash_date, gps::date_ddmmyy(), sizeof op.crash_date - 1);
           strncpy(op.crash_time, gps::time_hhmmss(), sizeof op.crash_time - 1);
+          leds::set(leds::kEvent, true);
         }
       }
       op.last_mpu_addr = addr;
       ++written;
+      count_up(count);
       addr += kMpuRecordBytes;
       if (addr >= kMpuAreaEnd) addr = kMpuAreaStart;
       const uint32_t dt = micros() - t0;
       duty_sum_us += dt;
       ++duty_n;
       if (dt > op.max_sample_us) op.max_sample_us = uint16_t(dt > 65535 ? 65535 : dt);
-      gps::poll(op.last_mpu_addr, written - 1, edges, false);
+      if (gps::poll(op.last_mpu_addr, written - 1, edges, false)) {
+        lcd::grant(0);  // the GPS periods are the costliest (README "Resource use")
+      } else {
+        ui::status_tick(op, written, triggered, count);
+        lcd::grant(kLcdBytesPerSample);
+      }
       if (triggered) {
         if (post_left == 0) {
           op.stop_reason = 1;
@@ -564,6 +604,8 @@ void run() {
         break;
       }
     }
+    lcd::grant(0);  // nothing in the end-of-acquisition period
+    leds::set(leds::kRecord, false);
     gps::end_recording(op.last_mpu_addr);
     op.peak_tilt_deg = int16_t(rollover::peak_tilt_deg() + 0.5f);
     op.delta_v_x10 = DeltaV::to_kmh_x10(dv_max2);
@@ -582,11 +624,14 @@ void run() {
   op.i2c_failures = uint16_t(twi::stats.transfers_failed - i2c_fail0);
   write_config_area();
   print_summary();
+  lcd::grant(lcd::kUnlimited);
   // After the summary line (the end of the rig's duty window): EEPROM writes busy-wait.
   if (op.crashed == kCodeYes) {
     record_event();
     write_config_area();
+    leds::set(leds::kEvent, op.lock_reason != events::kNotLocked ? leds::Mode::blink : leds::Mode::on);
   }
+  ui::result(op);
 
   const bool crashed = op.crashed == kCodeYes;
   const bool want_copy = settings.ee_copy == 2 || (settings.ee_copy == 1 && crashed);
@@ -605,8 +650,10 @@ void run() {
     console::info(F("eeprom copy: skipped (no crash, or E0)"));
   }
   write_config_area();
+  ui::result(op);
   console::info(F("dump follows"));
   dump::full(op, dump::Source::sram);
+  ui::dump_state(true);
 }
 
 }  // namespace acq

@@ -10,11 +10,14 @@
 #include "ext_eeprom.h"
 #include "events.h"
 #include "gps.h"
+#include "lcd.h"
+#include "leds.h"
 #include "modes.h"
 #include "mpu9250.h"
 #include "power.h"
 #include "spi_sram.h"
 #include "twi_bus.h"
+#include "ui.h"
 
 namespace {
 
@@ -23,6 +26,8 @@ using console::out;
 enum class Menu : uint8_t { operation, test };
 Menu g_menu = Menu::operation;
 int8_t g_selected = 1;
+bool g_hold = false;   // the LCD shows a mode's outcome until the next button
+bool g_boot_ok = true;  // every chip answered at boot (LED 1 steady, else blinking)
 
 void print_reset_cause() {
   const uint8_t m = GPIOR0;
@@ -39,6 +44,7 @@ void print_reset_cause() {
 
 void probe_devices() {
   const uint8_t s = sram::begin();
+  if (s != 3) g_boot_ok = false;
   console::begin_line(s == 3 ? 'I' : 'E');
   out.print(F("sram 23LC1024: chip0 (D49) "));
   out.print(s & 1 ? F("ok") : F("NOT RESPONDING"));
@@ -48,6 +54,7 @@ void probe_devices() {
   uint8_t who = 0;
   twi::Status st;
   const bool imu = mpu::who_am_i(&who, &st);
+  if (!imu) g_boot_ok = false;
   console::begin_line(imu ? 'I' : 'E');
   out.print(F("imu MPU-9250 at 0x68: "));
   if (st != twi::Status::ok) {
@@ -61,6 +68,7 @@ void probe_devices() {
     mpu::write_reg(reg::PWR_MGMT_1, 0x01);
     power::delay_ms(10);
     const twi::Status ms = mpu::mag_init();
+    if (ms != twi::Status::ok) g_boot_ok = false;
     console::begin_line(ms == twi::Status::ok ? 'I' : 'E');
     out.print(F("magnetometer AK8963 at 0x0C: "));
     if (ms == twi::Status::ok) {
@@ -75,6 +83,7 @@ void probe_devices() {
     }
   }
   const uint8_t e = eeprom_ext::probe_all();
+  if (e != 0x0F) g_boot_ok = false;
   console::begin_line(e == 0x0F ? 'I' : 'E');
   out.print(F("eeprom 24AA1025: blocks answering (0x50 0x51 0x54 0x55) mask=0x"));
   console::print_hex(e, 1);
@@ -88,6 +97,8 @@ void print_ready() {
   out.println(F(" (o<n> operation, t<n> test, ? status; buttons: up/down select, centre runs)"));
 }
 
+void show_menu() { ui::menu(g_menu == Menu::operation, g_selected); }
+
 void print_selection() {
   console::begin_line('I');
   out.print(F("selected "));
@@ -96,8 +107,14 @@ void print_selection() {
 }
 
 void run_selected(bool operation, int32_t n) {
+  ui::running(operation, int8_t(n > 99 ? 0 : n));
+  leds::set(leds::kReady, leds::Mode::off);  // off while a mode runs
   if (operation) modes::run_operation(n);
   else modes::run_test(n);
+  leds::set(leds::kReady, g_boot_ok ? leds::Mode::on : leds::Mode::blink);
+  // o1 and o5 leave their outcome on the screen until a button; the other modes return to the menu.
+  g_hold = operation && (n == 1 || n == 5);
+  if (!g_hold) show_menu();
   console::begin_line('I');
   out.print(F("mode "));
   out.print(operation ? 'o' : 't');
@@ -124,6 +141,7 @@ void set_value(const __FlashStringHelper* name, int32_t v, int32_t lo, int32_t h
 
 void setup() {
   console::begin();
+  leds::begin();
   wdt_enable(WDTO_2S);
   console::begin_line('I');
   out.println(F("bbx black box firmware " BBX_FW_VERSION " (ATmega2560 16 MHz, dump format 2)"));
@@ -137,6 +155,8 @@ void setup() {
   else out.print(events::device.serial);
   out.print(F(" events="));
   out.println(events::device.event_counter);
+  lcd::begin();  // after the first lines: its power-on wait overlaps the UART output
+  ui::lines(F("bbx caixa preta"), F("firmware " BBX_FW_VERSION), F("iniciando..."));
   probe_devices();
   // Thesis section 3.4: power on with the centre button held -> test menu.
   if (console::keypad_now() == console::kBtnCenter) {
@@ -146,6 +166,8 @@ void setup() {
   console::keypad_sync();
   acq::print_settings();
   print_ready();
+  show_menu();
+  leds::set(leds::kReady, g_boot_ok ? leds::Mode::on : leds::Mode::blink);
 }
 
 void loop() {
@@ -177,16 +199,28 @@ void loop() {
         set_value(F("R"), e.arg, 0, 1, [](int32_t v) { acq::settings.rollover = v == 1; });
         break;
       case console::Kind::status: modes::run_test(17); break;
-      case console::Kind::button:
-        if (e.arg == console::kBtnUp) ++g_selected;
-        if (e.arg == console::kBtnDown && g_selected > 1) --g_selected;
+      case console::Kind::button: {
+        if (g_hold) {  // the first button after o1/o5 clears their outcome screen
+          g_hold = false;
+          show_menu();
+          break;
+        }
+        // The list runs top to bottom on the LCD: down = next mode, up = previous, both wrap.
+        const int8_t count = g_menu == Menu::operation ? ui::kOperationModes : ui::kTestModes;
+        if (e.arg == console::kBtnDown) g_selected = int8_t(g_selected % count + 1);
+        if (e.arg == console::kBtnUp) g_selected = int8_t(g_selected == 1 ? count : g_selected - 1);
         if (e.arg == console::kBtnLeft || e.arg == console::kBtnRight) {
           g_menu = g_menu == Menu::operation ? Menu::test : Menu::operation;
           g_selected = 1;
         }
-        if (e.arg == console::kBtnCenter) run_selected(g_menu == Menu::operation, g_selected);
-        else print_selection();
+        if (e.arg == console::kBtnCenter) {
+          run_selected(g_menu == Menu::operation, g_selected);
+        } else {
+          print_selection();
+          show_menu();
+        }
         break;
+      }
       case console::Kind::start: console::warn(F("S starts an acquisition inside o1: send o1 first")); break;
       case console::Kind::stop: console::info(F("x: no mode running")); break;
       default: break;

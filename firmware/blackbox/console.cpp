@@ -3,20 +3,31 @@
 #include <avr/wdt.h>
 
 #include "defs.h"
+#include "leds.h"
 #include "power.h"
 
 namespace console {
 
 Out out;
 
+namespace {
+uint8_t g_port = 0;
+HardwareSerial& active() { return g_port == 2 ? static_cast<HardwareSerial&>(Serial2) : static_cast<HardwareSerial&>(Serial); }
+}  // namespace
+
+uint8_t port() { return g_port; }
+void set_port(uint8_t p) { g_port = p == 2 ? 2 : 0; }
+
 size_t Out::write(uint8_t c) {
   // HardwareSerial::write spins when its ring is full; sleep instead (the UDRE interrupt wakes us).
+  // 20000 wake-ups (Timer0 alone gives one per 1.024 ms) bound the wait at UART2's 9600 Bd too.
+  HardwareSerial& s = active();
   uint16_t guard = 0;
-  while (Serial.availableForWrite() == 0 && guard < 20000) {
+  while (s.availableForWrite() == 0 && guard < 20000) {
     power::idle();
     ++guard;
   }
-  return Serial.write(c);
+  return s.write(c);
 }
 
 void begin_line(char kind) {
@@ -49,9 +60,10 @@ void print_hex(uint32_t v, uint8_t digits) {
 }
 
 void flush() {
+  HardwareSerial& s = active();
   const uint32_t t0 = millis();
-  while (Serial.availableForWrite() < SERIAL_TX_BUFFER_SIZE - 1 && millis() - t0 < 200) power::idle();
-  Serial.flush();
+  while (s.availableForWrite() < SERIAL_TX_BUFFER_SIZE - 1 && millis() - t0 < 200) power::idle();
+  s.flush();
 }
 
 namespace {
@@ -130,7 +142,8 @@ bool parse_line(Event* e) {
 }  // namespace
 
 void begin() {
-  Serial.begin(115200);
+  Serial.begin(kUsbBaud);
+  Serial2.begin(kBluetoothBaud);
   g_len = 0;
 }
 
@@ -144,44 +157,52 @@ void keypad_sync() {
   g_last_key_ms = millis();
 }
 
-bool poll(Event* e) {
-  while (Serial.available() > 0) {
-    const char c = char(Serial.read());
-    if (g_await_button) {
-      g_await_button = false;
-      const Button b = button_from_char(c);
-      if (b != kBtnNone) {
-        e->kind = Kind::button;
-        e->arg = b;
-        return true;
-      }
-      begin_line('E');
-      out.print(F("unknown button: b"));
-      out.println(c);
-      continue;
-    }
-    if (g_len == 0 && (c == 'S' || c == 'x' || c == 'X')) {  // act at once, no newline needed
-      e->kind = (c == 'S') ? Kind::start : Kind::stop;
-      e->arg = 0;
+// One received byte; true with an event. A line end makes `from` the output port before the
+// command runs (its reply, errors included, goes back where it came from).
+bool feed(char c, uint8_t from, Event* e) {
+  if (g_await_button) {
+    g_await_button = false;
+    const Button b = button_from_char(c);
+    if (b != kBtnNone) {
+      e->kind = Kind::button;
+      e->arg = b;
       return true;
     }
-    if (g_len == 0 && c == 'b') {
-      g_await_button = true;
-      continue;
-    }
-    if (c == '\r' || c == '\n' || c == ' ') {
-      if (g_overlong) {
-        g_overlong = false;
-        g_len = 0;
-        error(F("command too long"));
-        continue;
-      }
-      if (parse_line(e)) return true;
-      continue;
-    }
-    if (g_len < sizeof g_line - 1) g_line[g_len++] = c;
-    else g_overlong = true;
+    begin_line('E');
+    out.print(F("unknown button: b"));
+    out.println(c);
+    return false;
   }
+  if (g_len == 0 && (c == 'S' || c == 'x' || c == 'X')) {  // act at once, no newline needed
+    e->kind = (c == 'S') ? Kind::start : Kind::stop;
+    e->arg = 0;
+    return true;
+  }
+  if (g_len == 0 && c == 'b') {
+    g_await_button = true;
+    return false;
+  }
+  if (c == '\r' || c == '\n' || c == ' ') {
+    if (g_len) g_port = from;
+    if (g_overlong) {
+      g_overlong = false;
+      g_len = 0;
+      error(F("command too long"));
+      return false;
+    }
+    return parse_line(e);
+  }
+  if (g_len < sizeof g_line - 1) g_line[g_len++] = c;
+  else g_overlong = true;
+  return false;
+}
+
+bool poll(Event* e) {
+  leds::poll();
+  while (Serial.available() > 0)
+    if (feed(char(Serial.read()), 0, e)) return true;
+  while (Serial2.available() > 0)
+    if (feed(char(Serial2.read()), 2, e)) return true;
   // Keypad: sample every 10 ms, report a press when two samples agree and differ from before.
   const uint32_t now = millis();
   if (now - g_last_key_ms >= 10) {

@@ -1,13 +1,20 @@
-// UART0 console: output that sleeps instead of spinning while the TX buffer is full, message
-// prefixes, the serial command parser and the analog keypad (HARDWARE.md). Commands are listed in
-// firmware/README.md.
+// The console on UART0 (USB, 115200 8N1) and UART2 (Bluetooth module, 9600 8N1, the HC-05 data
+// mode default; Defs.h "UART0 and UART2 integrated"): output that sleeps instead of spinning while
+// the TX buffer is full, message prefixes, the serial command parser and the analog keypad
+// (HARDWARE.md). Input is read from both ports; output goes to the port the last command line
+// came from (UART0 after reset), so a dump is printed to the port that asked for it. Commands are
+// listed in firmware/README.md.
 #pragma once
 #include <Arduino.h>
 #include <stdint.h>
 
 namespace console {
 
-// Print sink over Serial (UART0, 115200 8N1) that idles the CPU while the TX ring is full.
+constexpr uint32_t kUsbBaud = 115200;
+constexpr uint32_t kBluetoothBaud = 9600;     // HC-05 data mode default
+constexpr uint32_t kBluetoothAtBaud = 38400;  // HC-05 AT mode (KEY high at power-on), t14
+
+// Print sink over the active port (Serial or Serial2) that idles the CPU while its TX ring is full.
 class Out : public Print {
  public:
   size_t write(uint8_t c) override;
@@ -49,6 +56,9 @@ struct Event {
 };
 
 void begin();
+// Active output port: 0 (UART0) or 2 (UART2). set_port is for modes that talk to one side only.
+uint8_t port();
+void set_port(uint8_t p);
 // Non-blocking: consumes pending UART0 bytes and samples the keypad (at most every 10 ms).
 // Returns true with one event when one is ready.
 bool poll(Event* e);

@@ -4,7 +4,7 @@
 #pragma once
 #include <stdint.h>
 
-#define BBX_FW_VERSION "2.0.0"
+#define BBX_FW_VERSION "2.1.0"
 #define BBX_DUMP_FORMAT 2
 
 // ---- Yes/no codes of the source (Defs.h COD_SIM / COD_NAO): two ASCII 'S' or 'N'.

@@ -12,6 +12,7 @@
 #include "mpu9250.h"
 #include "power.h"
 #include "records.h"
+#include "ui.h"
 
 namespace factory {
 
@@ -97,7 +98,9 @@ bool six_point() {
     out.print(F("/6: place the box with the "));
     out.print(kPose[p]);
     out.println(F(", then press a button (bc) or x to abort"));
+    ui::six_point(uint8_t(p + 1), p);
     if (!console::wait_confirm()) return false;
+    ui::line(2, F("Medindo..."));
     if (!capture_pose(uint8_t(p / 2), &g_rec.six_point[p])) {
       console::error(F("imu: sample lost during a six-point pose"));
       return false;
@@ -120,8 +123,10 @@ bool mag_min_max() {
     mm[2 * k + 1] = -32768;
   }
   console::prompt(F("magnetometer: press a button (bc) to start, then rotate the box slowly in all directions"));
+  ui::lines(F("o5 Magnetometro"), F("Botao: inicia"), F("e gire a caixa em"), F("todas as direcoes"));
   if (!console::wait_confirm()) return false;
   console::prompt(F("magnetometer: collecting min/max; press a button (bc) or x to finish"));
+  ui::lines(F("o5 Magnetometro"), F("Girando: min/max"), F("Botao: termina"));
   uint32_t n = 0;
   uint8_t is;
   mpu::data_ready_clear();
@@ -181,6 +186,7 @@ void copy_text(char* dst, uint8_t size, const char* src) {
 
 void run() {
   console::info(F("o5 factory calibration (x aborts; nothing is stored unless every step runs)"));
+  ui::lines(F("o5 Calib. fabrica"), F("Mantenha parada"));
   memset(&g_rec, 0, sizeof g_rec);
   g_rec.ok = kCodeNo;
   // Item 1: header. Date from the GPS when an RMC with a date arrived, else CF_HOJE.
@@ -229,14 +235,17 @@ void run() {
     out.println(F(" s"));
     bool aborted = false;
     for (uint8_t s = 0; s < kCfWaitS && !aborted; ++s) {
+      ui::countdown(uint8_t(kCfWaitS - s));
       power::delay_ms(1000);
       aborted = abort_requested();
     }
     if (aborted) break;
     // Item 3: means, sums, first and last of CF_QTD_MED samples.
+    ui::line(2, F("Estatisticas..."));
     if (!capture_stats(kCfSamples)) break;
     console::info(F("statistics stored (means, sums, first, last)"));
     // Item 4-5: self-tests.
+    ui::line(2, F("Self-test IMU..."));
     mpu::ImuSelfTest ist;
     mpu::imu_self_test(&ist);
     g_rec.st_ok = ist.pass ? kCodeYes : kCodeNo;
@@ -258,6 +267,7 @@ void run() {
       out.println(F(")"));
     }
     for (uint8_t k = 0; k < 3; ++k) g_rec.asa[k] = mpu::mag_state.asa[k];
+    ui::line(2, F("Self-test mag..."));
     mpu::MagSelfTest mst;
     mpu::mag_self_test(&mst);
     g_rec.sth_ok = mst.pass ? kCodeYes : kCodeNo;
@@ -284,15 +294,18 @@ void run() {
   mpu::data_ready_detach();
   if (!done) {
     console::warn(F("o5 factory calibration aborted: EEPROM unchanged"));
+    ui::lines(F("o5 Calib. fabrica"), F("cancelada"), F("EEPROM inalterada"));
     return;
   }
   g_rec.ok = kCodeYes;
   eeprom_update_word(reinterpret_cast<uint16_t*>(0), kCodeNo);  // invalid while being rewritten
   if (!write_verified(g_rec)) {
     console::error(F("o5: factory record NOT stored correctly"));
+    ui::lines(F("o5 Calib. fabrica"), F("ERRO ao gravar"), F("na EEPROM interna"));
     return;
   }
   console::info(F("factory record stored in the internal EEPROM and verified"));
+  ui::lines(F("o5 Calib. gravada"), F("EEPROM verificada"));
   dump::version_line();
   dump::factory_section();
   dump::end_marker();

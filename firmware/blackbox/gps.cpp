@@ -5,6 +5,7 @@
 
 #include "console.h"
 #include "defs.h"
+#include "leds.h"
 #include "mpu9250.h"
 #include "spi_sram.h"
 
@@ -32,6 +33,7 @@ char g_time[11];                  // that time, as received
 uint32_t g_last_byte_ms = 0;
 bool g_recording = false;
 uint16_t g_next_slot = 0;
+bool g_worked = false;  // poll() parsed a sentence or closed an epoch
 
 // PPS: the ISR stamps the data-ready edge count and the microseconds since that edge.
 volatile bool g_pps = false;
@@ -135,6 +137,7 @@ void store(uint32_t mpu_addr) {
 void close_epoch(uint32_t mpu_addr) {
   if (!g_open) return;
   g_open = false;
+  g_worked = true;
   if (!g_timed) {
     ++stats.orphans;
     return;
@@ -142,6 +145,7 @@ void close_epoch(uint32_t mpu_addr) {
   if ((g_rec[gpsoff::MASK] & (kRmc | kVtg | kGga | kGsa)) != (kRmc | kVtg | kGga | kGsa)) ++stats.incomplete;
   if (g_recording) store(mpu_addr);
   memcpy(g_last, g_rec, sizeof g_rec);
+  leds::gps_epoch(g_last[gpsoff::STATUS] == 'A');
 }
 
 void open_epoch(uint32_t now_ms) {
@@ -196,6 +200,7 @@ bool apply(const char* type, uint32_t mpu_addr, uint32_t now_ms) {
 }
 
 void finish_sentence(uint32_t mpu_addr, uint32_t now_ms) {
+  g_worked = true;
   g_line[g_len] = '\0';
   char* star = strchr(g_line, '*');
   if (!star || star[1] == '\0' || star[2] == '\0' || star[3] != '\0') {
@@ -227,8 +232,9 @@ void begin() {
   memset(g_last, 0, sizeof g_last);
 }
 
-void poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo) {
+bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo) {
   const uint32_t now = millis();
+  g_worked = false;
   if (g_pps) {
     noInterrupts();
     const uint32_t e = g_pps_edges, us = g_pps_us;
@@ -271,6 +277,7 @@ void poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo) {
     }
     g_line[g_len++] = c;
   }
+  return g_worked;
 }
 
 void begin_recording() {
@@ -296,6 +303,15 @@ uint32_t last_record_addr() {
 
 const char* date_ddmmyy() { return reinterpret_cast<const char*>(&g_last[gpsoff::DATE]); }
 const char* time_hhmmss() { return reinterpret_cast<const char*>(&g_last[gpsoff::TIME]); }
+
+char fix_char() {
+  const char s = char(g_last[gpsoff::STATUS]);
+  if (s == '\0') return '-';
+  if (s != 'A') return 'V';
+  const char f = char(g_last[gpsoff::FIX]);
+  if (f == '1') return 'V';
+  return f ? f : 'A';
+}
 
 void print_current() {
   console::begin_line('I');

@@ -28,7 +28,9 @@ void begin();
 // sample: its sample number (0-based since 'S'); edges: mpu::data_ready_edges() captured for
 // that sample (maps a PPS edge to a sample). When echo is set every received byte is copied to
 // UART0 (test modes 9 and 11).
-void poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo);
+// Returns true when this call parsed a sentence or closed an epoch (the costly part: the
+// acquisition keeps the LCD refresh out of such sample periods).
+bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo);
 inline void poll_idle(bool echo = false) { poll(0xFFFFFUL, 0, 0, echo); }
 void begin_recording();
 void end_recording(uint32_t mpu_addr);  // closes (and stores) the open epoch
@@ -40,5 +42,8 @@ uint32_t last_record_addr();   // address of the newest record (kGpsAreaStart if
 const char* date_ddmmyy();   // "" until an RMC with a date arrived
 const char* time_hhmmss();
 void print_current();        // one "#I gps ..." line (test mode 10)
+// Last closed epoch: '-' none yet, 'V' no valid fix (RMC status V or GSA fix 1), '2' / '3' the
+// GSA fix type, 'A' valid without GSA.
+char fix_char();
 
 }  // namespace gps

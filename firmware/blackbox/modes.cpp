@@ -10,9 +10,12 @@
 #include "ext_eeprom.h"
 #include "factory.h"
 #include "gps.h"
+#include "lcd.h"
+#include "leds.h"
 #include "mpu9250.h"
 #include "power.h"
 #include "spi_sram.h"
+#include "ui.h"
 
 extern uint8_t _end;
 
@@ -60,6 +63,120 @@ void print_cfg(const mpu::ImuConfig& c) {
   out.print(mpu::mag_state.asa[1]);
   out.print(' ');
   out.println(mpu::mag_state.asa[2]);
+}
+
+// Waits up to ms (sleeping), true as soon as x or a button arrives.
+bool stop_within(uint16_t ms) {
+  const uint32_t t0 = millis();
+  while (millis() - t0 < ms) {
+    wdt_reset();
+    if (console::stop_requested(true)) return true;
+    power::idle();
+  }
+  return false;
+}
+
+// --- t1: LEDs (each on alone for 0.5 s in order 1-4, then all on 0.5 s, all off 0.5 s; repeats)
+void test_leds() {
+  console::info(F("t1 LEDs: 1 ready (D37), 2 record (D36), 3 gps (D35), 4 event (D34) in turn, then all; x or a button ends"));
+  ui::lines(F("t1 LEDs"), F("LED 1..4 em ordem"), F("depois todos"), F("botao: termina"));
+  bool stop = false;
+  for (uint8_t cycle = 0; !stop; ++cycle) {
+    for (uint8_t k = 0; k < 6 && !stop; ++k) {
+      const uint8_t mask = k < 4 ? uint8_t(1 << k) : k == 4 ? 0x0F : 0x00;
+      leds::raw(mask);
+      if (cycle == 0) {
+        console::begin_line('I');
+        out.print(F("t1 leds mask=0x"));
+        console::print_hex(mask, 1);
+        out.println();
+      }
+      stop = stop_within(500);
+    }
+  }
+  leds::restore();
+}
+
+// --- t2: LCD (every character cell, the ROM arrows, then the 80 cells counted)
+void test_lcd() {
+  console::info(F("t2 LCD: patterns on the 20x4 screen, 1 s each; x or a button ends"));
+  bool stop = false;
+  for (uint8_t step = 0; !stop; step = uint8_t((step + 1) % 3)) {
+    if (step == 0) {
+      ui::lines(F("t2 Teste do LCD"), F("ABCDEFGHIJKLMNOPQRST"), F("abcdefghijklmnopqrst"), F("0123456789 !?+-*/=%"));
+    } else if (step == 1) {
+      ui::lines(F("Setas:"), F(""), F("Linha 3"), F("Linha 4"));
+      for (uint8_t c = 0; c < lcd::kCols; ++c) lcd::put(1, c, c < lcd::kCols / 2 ? lcd::kArrowLeft : lcd::kArrowRight);
+    } else {
+      for (uint8_t r = 0; r < lcd::kRows; ++r)
+        for (uint8_t c = 0; c < lcd::kCols; ++c) lcd::put(r, c, char('0' + (r * lcd::kCols + c) % 10));
+    }
+    lcd::flush();
+    console::begin_line('I');
+    out.print(F("t2 screen "));
+    out.println(step + 1);
+    stop = stop_within(1000);
+  }
+}
+
+// --- t13: Bluetooth echo. Bytes from the module (UART2) are sent back to it and shown on UART0.
+void test_bt_echo() {
+  console::set_port(0);
+  console::begin_line('I');
+  out.print(F("t13 Bluetooth echo on UART2 at "));
+  out.print(console::kBluetoothBaud);
+  out.println(F(" Bd: bytes from the module come back to it and appear here; x or a button ends"));
+  ui::lines(F("t13 Blue Tooth"), F("eco na UART2"), F("9600 Bd"), F("botao: termina"));
+  uint32_t n = 0;
+  while (!console::stop_requested(true)) {
+    wdt_reset();
+    while (Serial2.available() > 0) {
+      const uint8_t c = uint8_t(Serial2.read());
+      Serial2.write(c);
+      out.write(c);
+      ++n;
+    }
+    power::idle();
+  }
+  console::begin_line('I');
+  out.print(F("t13 end: bytes echoed="));
+  out.println(n);
+}
+
+// --- t14: AT commands. UART0 <-> UART2 at the HC-05 AT-mode rate (KEY held high at power-on);
+// ends on "xxx" from UART0 or a button, like t11.
+void test_bt_at() {
+  console::set_port(0);
+  console::begin_line('I');
+  out.print(F("t14 Bluetooth AT commands: UART0 <-> UART2 at "));
+  out.print(console::kBluetoothAtBaud);
+  out.println(F(" Bd (HC-05 AT mode: KEY high at power-on); end each command with CR LF; xxx or a button ends"));
+  ui::lines(F("t14 BT - Cmds AT"), F("UART0 <-> UART2"), F("38400 Bd"), F("botao: termina"));
+  console::flush();
+  Serial2.end();
+  Serial2.begin(console::kBluetoothAtBaud);
+  uint8_t xs = 0;
+  while (true) {
+    wdt_reset();
+    while (Serial.available() > 0) {
+      const int c = Serial.read();
+      if (c == 'x') {
+        ++xs;
+        continue;
+      }
+      for (; xs; --xs) Serial2.write('x');  // an x that did not end the mode is passed on
+      Serial2.write(uint8_t(c));
+    }
+    while (Serial2.available() > 0) out.write(uint8_t(Serial2.read()));
+    if (xs >= 3 || console::keypad_now() != console::kBtnNone) break;
+    power::idle();
+  }
+  Serial2.flush();
+  Serial2.end();
+  Serial2.begin(console::kBluetoothBaud);
+  console::keypad_sync();
+  out.println();
+  console::info(F("t14 end: UART2 back to 9600 Bd"));
 }
 
 // --- t3: keypad
@@ -465,10 +582,11 @@ void run_test(int32_t n) {
     case 15: test_imu_self_test(); break;
     case 16: test_mag_self_test(); break;
     case 17: test_status(); break;
-    case 1: case 2: case 13: case 14:
-      console::error(F("test needs hardware this build does not drive (LEDs, LCD, Bluetooth)"));
-      break;
-    default: console::error(F("no such test mode (t3-t12, t15-t17)")); break;
+    case 1: test_leds(); break;
+    case 2: test_lcd(); break;
+    case 13: test_bt_echo(); break;
+    case 14: test_bt_at(); break;
+    default: console::error(F("no such test mode (t1-t17)")); break;
   }
 }
 

@@ -9,6 +9,7 @@ add_library(bbx_rig STATIC
   src/ak8963.cpp
   src/board.cpp
   src/eeprom_24aa1025.cpp
+  src/hd44780.cpp
   src/i2c_bus.cpp
   src/keypad.cpp
   src/mpu9250.cpp
@@ -21,7 +22,7 @@ bbx_target_warnings(bbx_rig)
 
 # The scenario front end needs libs/sim (signals, NMEA, scripted events).
 if(TARGET bbx::sim)
-  add_library(bbx_rig_scenario STATIC src/scenario_signals.cpp src/rig_run.cpp)
+  add_library(bbx_rig_scenario STATIC src/scenario_signals.cpp src/rig_run.cpp src/cli_specs.cpp)
   add_library(bbx::rig_scenario ALIAS bbx_rig_scenario)
   target_link_libraries(bbx_rig_scenario PUBLIC bbx::rig bbx::sim PRIVATE nlohmann_json::nlohmann_json)
   bbx_target_warnings(bbx_rig_scenario)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // bbx-rig: run the real firmware ELF against a scenario and capture what it prints on UART0.
 //   bbx-rig --elf firmware/build/blackbox.elf --scenario S.json [--seed N] -o dump.txt
+#include <bbx/rig/cli_specs.hpp>
 #include <bbx/rig/rig_run.hpp>
 
 #include <CLI/CLI.hpp>
@@ -36,32 +37,40 @@ int main(int argc, char** argv) {
                  "serial programmed in the internal EEPROM (-1: erased, not programmed)")
       ->check(CLI::Range(-1LL, 2147483647LL))->capture_default_str();
   app.add_option("--who-am-i", who_am_i, "MPU WHO_AM_I value")->check(CLI::Range(0, 255))->capture_default_str();
-  std::vector<std::string> serial_specs;
+  std::vector<std::string> serial_specs, bt_specs, key_specs;
   app.add_option("--serial", serial_specs,
                  "extra UART0 input T:TEXT (seconds, then text; \\n is a line feed), repeatable");
+  app.add_option("--bt", bt_specs, "Bluetooth module -> UART2 input T:TEXT, repeatable");
+  app.add_option("--bt-baud", p.bt_baud, "UART2 line rate of the module")->capture_default_str();
+  app.add_option("--scenario-serial-uart", p.scenario_serial_uart, "UART of the scenario's serial events (0 or 2)")
+      ->check(CLI::IsMember({0, 2}))->capture_default_str();
+  app.add_option("--key", key_specs, "keypad press T:BUTTON[:HOLD_S] (select up down left right), repeatable");
+  std::string bt_out_path, lcd_path, led_path;
+  app.add_option("--bt-out", bt_out_path, "what the firmware sent to the Bluetooth module (UART2)");
+  app.add_option("--lcd-log", lcd_path, "every LCD screen (frame) with its time, as text");
+  app.add_option("--lcd-settle", p.lcd_settle_s, "seconds a screen must stay unchanged to be a frame")
+      ->capture_default_str();
+  app.add_option("--led-log", led_path, "CSV of every LED change (t_s,led,on)");
   CLI11_PARSE(app, argc, argv);
   p.gps_pps = !no_pps;
   if (device_serial < 0) p.device_serial.reset();
   else p.device_serial = static_cast<std::uint32_t>(device_serial);
-  for (const std::string& spec : serial_specs) {
-    const auto colon = spec.find(':');
-    bbx::rig::SerialInput in;
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no ':'");
-      in.t_s = std::stod(spec.substr(0, colon));
-    } catch (const std::exception&) {
-      fmt::print(stderr, "bbx-rig: --serial '{}': expected T:TEXT\n", spec);
+  for (const auto& [specs, dest] : {std::pair{&serial_specs, &p.extra_serial}, std::pair{&bt_specs, &p.bt_input}})
+    for (const std::string& spec : *specs) {
+      const auto in = bbx::rig::parse_timed_text(spec);
+      if (!in) {
+        fmt::print(stderr, "bbx-rig: '{}': expected T:TEXT\n", spec);
+        return 1;
+      }
+      dest->push_back(*in);
+    }
+  for (const std::string& spec : key_specs) {
+    const auto k = bbx::rig::parse_key_press(spec);
+    if (!k) {
+      fmt::print(stderr, "bbx-rig: --key '{}': expected T:BUTTON[:HOLD_S]\n", spec);
       return 1;
     }
-    for (std::size_t i = colon + 1; i < spec.size(); ++i) {
-      if (spec[i] == '\\' && i + 1 < spec.size() && spec[i + 1] == 'n') {
-        in.text.push_back('\n');
-        ++i;
-      } else {
-        in.text.push_back(spec[i]);
-      }
-    }
-    p.extra_serial.push_back(std::move(in));
+    p.keys.push_back(*k);
   }
   if (*seed_opt) p.seed = seed;
   if (*limit_opt) p.time_limit_s = time_limit_s;
@@ -81,6 +90,9 @@ int main(int argc, char** argv) {
     };
     write_csv(mpu_log_path, [&](std::ostream& f) { bbx::rig::write_mpu_log_csv(f, r.mpu_log); });
     write_csv(mag_log_path, [&](std::ostream& f) { bbx::rig::write_mag_log_csv(f, r.mag_log); });
+    write_csv(bt_out_path, [&](std::ostream& f) { f << r.uart2; });
+    write_csv(lcd_path, [&](std::ostream& f) { bbx::rig::write_lcd_frames(f, r.lcd_frames); });
+    write_csv(led_path, [&](std::ostream& f) { bbx::rig::write_led_log_csv(f, r.led_log); });
     if (!report_path.empty()) {
       std::ofstream rep(report_path);
       rep << bbx::rig::rig_report_json(p, r);
@@ -90,11 +102,12 @@ int main(int argc, char** argv) {
     fmt::print(stderr,
                "bbx-rig: stop={} simulated={:.3f} s wall={:.2f} s cpu={:.2f} s; duty window "
                "{:.3f} s simulated in {:.2f} s wall / {:.2f} s cpu, core awake {:.1f} % "
-               "(per sample mean {:.1f} %, p99 {:.1f} %, max {:.1f} % in period {})\n",
+               "(per sample mean {:.1f} %, p99 {:.1f} %, max {:.1f} % in period {}); LCD timing "
+               "violations {}\n",
                bbx::rig::to_string(r.run.reason), r.run.simulated_s, r.run.wall_s, r.run.cpu_s,
                d.window_s, d.window_wall_s, d.window_cpu_s,
                d.window_s > 0 ? 100.0 * d.awake_s / d.window_s : 0.0, 100.0 * d.mean_awake,
-               100.0 * d.p99_awake, 100.0 * d.max_awake, d.max_awake_window);
+               100.0 * d.p99_awake, 100.0 * d.max_awake, d.max_awake_window, r.lcd_violation_count);
     switch (r.run.reason) {
       case bbx::rig::StopReason::marker: return 0;
       case bbx::rig::StopReason::time_limit: return 2;

@@ -104,6 +104,9 @@ struct Board::Impl {
   std::size_t next_stimulus = 0;
 
   std::string uart0_out;
+  std::string uart2_out;
+  Hd44780 lcd;
+  std::vector<LedEvent> leds;
   std::string line;
   std::string marker;
   bool marker_hit = false;
@@ -131,7 +134,8 @@ struct Board::Impl {
 
   Impl(const BoardConfig& c, SensorSignals& s)
       : cfg(c), signals(s), mpu(s, c.who_am_i), ak(s, mpu), ee0(0, c.eeprom_write_cycle_s),
-        ee1(1, c.eeprom_write_cycle_s), sram0(c.seed * 2u + 1u), sram1(c.seed * 2u + 2u) {
+        ee1(1, c.eeprom_write_cycle_s), sram0(c.seed * 2u + 1u), sram1(c.seed * 2u + 2u),
+        lcd(c.lcd_settle_s) {
     if (cfg.imu_present) {
       bus.attach(mpu);
       bus.attach(ak);
@@ -286,6 +290,40 @@ struct Board::Impl {
     }
   }
 
+  static void on_uart2_out(avr_irq_t*, std::uint32_t value, void* param) {
+    auto* s = static_cast<Impl*>(param);
+    s->uart2_out.push_back(static_cast<char>(value & 0xFFu));
+    ++s->count.uart2_tx_bytes;
+  }
+
+  // Port A = the LCD bus: PA0 E, PA1 RS, PA2 R/W, PA3 backlight, PA4-PA7 DB4-DB7 (Defs.h LCD_E 1,
+  // LCD_RS 2, LCD_RW 4, LCD_BL 8 as bits of one port; the data nibble in the upper half).
+  struct PinHook {
+    Impl* board = nullptr;
+    int bit = 0;
+  };
+  PinHook lcd_hooks[8];
+  PinHook led_hooks[4];
+  static void on_lcd_pin(avr_irq_t*, std::uint32_t value, void* param) {
+    auto* h = static_cast<PinHook*>(param);
+    static constexpr Hd44780::Pin map[8] = {Hd44780::Pin::e,  Hd44780::Pin::rs, Hd44780::Pin::rw,
+                                            Hd44780::Pin::backlight, Hd44780::Pin::d4, Hd44780::Pin::d5,
+                                            Hd44780::Pin::d6, Hd44780::Pin::d7};
+    h->board->lcd.pin(h->board->now_s(), map[h->bit], value != 0);
+  }
+  static void on_led_pin(avr_irq_t*, std::uint32_t value, void* param) {
+    auto* h = static_cast<PinHook*>(param);
+    Impl* s = h->board;
+    const bool on = value != 0;
+    bool last = false;
+    for (auto it = s->leds.rbegin(); it != s->leds.rend(); ++it)
+      if (it->led == h->bit + 1) {
+        last = it->on;
+        break;
+      }
+    if (on != last) s->leds.push_back({s->now_s(), h->bit + 1, on});
+  }
+
   void start_duty() {
     duty_active = true;
     duty_start_cycle = avr->cycle;
@@ -419,6 +457,20 @@ struct Board::Impl {
     }
     avr_irq_t* u0 = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT);
     avr_irq_register_notify(u0, &Impl::on_uart0_out, this);
+    avr_irq_t* u2 = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('2'), UART_IRQ_OUTPUT);
+    avr_irq_register_notify(u2, &Impl::on_uart2_out, this);
+    for (int i = 0; i < 8; ++i) {
+      lcd_hooks[i] = {this, i};
+      avr_irq_t* pa = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('A'), i);  // D22 + i
+      if (pa == nullptr) throw std::runtime_error("bbx-rig: simavr port A not found");
+      avr_irq_register_notify(pa, &Impl::on_lcd_pin, &lcd_hooks[i]);
+    }
+    for (int i = 0; i < 4; ++i) {
+      led_hooks[i] = {this, i};
+      avr_irq_t* pc = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('C'), i);  // D37 - i
+      if (pc == nullptr) throw std::runtime_error("bbx-rig: simavr port C not found");
+      avr_irq_register_notify(pc, &Impl::on_led_pin, &led_hooks[i]);
+    }
 
     avr_irq_t* twi_out = find_irq(avr, AVR_IOCTL_TWI_GETIRQ('0'), AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_OUTPUT);
     twi_in = find_irq(avr, AVR_IOCTL_TWI_GETIRQ('0'), AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_INPUT);
@@ -457,7 +509,8 @@ Board::~Board() = default;
 void Board::load_elf(const std::string& path) { impl_->load(path); }
 
 void Board::queue_uart_input(int uart, double t_s, std::string bytes, double baud) {
-  if (uart != 0 && uart != 3) throw std::invalid_argument("bbx-rig: only UART0 and UART3 take input");
+  if (uart != 0 && uart != 2 && uart != 3)
+    throw std::invalid_argument("bbx-rig: only UART0, UART2 and UART3 take input");
   if (!(baud > 0.0)) throw std::invalid_argument("bbx-rig: UART baud must be positive");
   impl_->stimuli.push_back({t_s, uart, std::move(bytes), baud, 0});
 }
@@ -531,10 +584,14 @@ RunResult Board::run(const StopCondition& stop) {
     d.max_ack_us = *std::max_element(s.ack_us.begin(), s.ack_us.end());
   }
   s.marker_hit = false;
+  s.lcd.finish(r.simulated_s);
   return r;
 }
 
 const std::string& Board::uart0_output() const { return impl_->uart0_out; }
+const std::string& Board::uart2_output() const { return impl_->uart2_out; }
+const Hd44780& Board::lcd() const { return impl_->lcd; }
+const std::vector<LedEvent>& Board::led_log() const { return impl_->leds; }
 
 BoardCounters Board::counters() const {
   const Impl& s = *impl_;
@@ -553,6 +610,7 @@ BoardCounters Board::counters() const {
   c.sram_protocol_errors = s.sram0.protocol_errors() + s.sram1.protocol_errors();
   c.uart0_rx_bytes = s.feed[0].delivered;
   c.uart3_rx_bytes = s.feed[3].delivered;
+  c.uart2_rx_bytes = s.feed[2].delivered;
   return c;
 }
 

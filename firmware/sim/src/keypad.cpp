@@ -13,4 +13,16 @@ std::optional<Button> button_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+const char* to_string(Button b) {
+  switch (b) {
+    case Button::select: return "select";
+    case Button::up: return "up";
+    case Button::down: return "down";
+    case Button::left: return "left";
+    case Button::right: return "right";
+    case Button::none: return "none";
+  }
+  return "none";
+}
+
 }  // namespace bbx::rig

@@ -40,7 +40,11 @@ RigRun run_rig(const RigParams& p) {
 
   bbx::sim::DeviceModel sim(scenario, out.seed);
   ScenarioSignals signals(sim, p.keep_latch_log);
+  if (p.scenario_serial_uart != 0 && p.scenario_serial_uart != 2)
+    throw std::runtime_error("bbx-rig: scenario serial events go to UART0 or UART2");
+  if (!(p.bt_baud > 0.0)) throw std::runtime_error("bbx-rig: Bluetooth baud must be positive");
   BoardConfig cfg;
+  cfg.lcd_settle_s = p.lcd_settle_s;
   cfg.seed = out.seed;
   cfg.imu_present = p.imu_present;
   cfg.who_am_i = p.who_am_i;
@@ -67,7 +71,8 @@ RigRun run_rig(const RigParams& p) {
   }
   for (const auto& e : sim.events()) {
     if (e.kind == bbx::sim::EventKind::serial) {
-      board.queue_uart_input(0, e.t_s, e.text, console_baud);
+      if (p.scenario_serial_uart == 2) board.queue_uart_input(2, e.t_s, e.text, p.bt_baud);
+      else board.queue_uart_input(0, e.t_s, e.text, console_baud);
     } else {
       board.queue_keypad_mv(e.t_s, keypad_mv(to_button(e.button)));
       board.queue_keypad_mv(e.t_s + e.hold_s, keypad_mv(Button::none));
@@ -77,6 +82,15 @@ RigRun run_rig(const RigParams& p) {
 
   for (const SerialInput& in : p.extra_serial) {
     board.queue_uart_input(0, in.t_s, in.text, console_baud);
+    ++out.scenario_events;
+  }
+  for (const SerialInput& in : p.bt_input) {
+    board.queue_uart_input(2, in.t_s, in.text, p.bt_baud);
+    ++out.scenario_events;
+  }
+  for (const KeyPress& k : p.keys) {
+    board.queue_keypad_mv(k.t_s, keypad_mv(k.button));
+    board.queue_keypad_mv(k.t_s + k.hold_s, keypad_mv(Button::none));
     ++out.scenario_events;
   }
 
@@ -89,6 +103,13 @@ RigRun run_rig(const RigParams& p) {
   out.counters = board.counters();
   out.signal_timing_mismatches = signals.timing_mismatches();
   out.uart0 = board.uart0_output();
+  out.uart2 = board.uart2_output();
+  out.lcd_frames = board.lcd().frames();
+  out.lcd_violations = board.lcd().violations();
+  out.lcd_violation_count = board.lcd().violation_count();
+  out.lcd_instructions = board.lcd().instructions();
+  out.lcd_data_writes = board.lcd().data_writes();
+  out.led_log = board.led_log();
   out.mpu_log = signals.mpu_log();
   out.mag_log = signals.mag_log();
   return out;
@@ -116,6 +137,25 @@ void write_mag_log_csv(std::ostream& out, const std::vector<LatchedMag>& log) {
   }
 }
 
+void write_lcd_frames(std::ostream& out, const std::vector<LcdFrame>& frames) {
+  char buf[96];
+  for (const LcdFrame& f : frames) {
+    std::snprintf(buf, sizeof buf, "t_s=%.6f display=%s backlight=%s\n", f.t_s, f.display_on ? "on" : "off",
+                  f.backlight ? "on" : "off");
+    out << buf;
+    for (const std::string& l : f.lines) out << '|' << l << "|\n";
+  }
+}
+
+void write_led_log_csv(std::ostream& out, const std::vector<LedEvent>& log) {
+  out << "t_s,led,on\n";
+  char buf[64];
+  for (const LedEvent& e : log) {
+    std::snprintf(buf, sizeof buf, "%.6f,%d,%d\n", e.t_s, e.led, e.on ? 1 : 0);
+    out << buf;
+  }
+}
+
 std::string rig_report_json(const RigParams& p, const RigRun& r) {
   nlohmann::ordered_json j;
   j["tool"] = "bbx-rig";
@@ -128,6 +168,14 @@ std::string rig_report_json(const RigParams& p, const RigRun& r) {
   nlohmann::ordered_json extra = nlohmann::ordered_json::array();
   for (const SerialInput& in : p.extra_serial) extra.push_back({{"t_s", in.t_s}, {"text", in.text}});
   j["extra_serial"] = extra;
+  nlohmann::ordered_json bt = nlohmann::ordered_json::array();
+  for (const SerialInput& in : p.bt_input) bt.push_back({{"t_s", in.t_s}, {"text", in.text}});
+  j["bt_input"] = bt;
+  j["bt_baud"] = p.bt_baud;
+  j["scenario_serial_uart"] = p.scenario_serial_uart;
+  nlohmann::ordered_json keys = nlohmann::ordered_json::array();
+  for (const KeyPress& k : p.keys) keys.push_back({{"t_s", k.t_s}, {"button", to_string(k.button)}, {"hold_s", k.hold_s}});
+  j["keys"] = keys;
   j["stop_reason"] = to_string(r.run.reason);
   j["scenario_duration_s"] = r.scenario_duration_s;
   j["simulated_s"] = r.run.simulated_s;
@@ -176,6 +224,19 @@ std::string rig_report_json(const RigParams& p, const RigRun& r) {
                    {"signal_timing_mismatches", r.signal_timing_mismatches},
                    {"nmea_sentences", r.nmea_sentences}, {"pps_pulses", r.pps_pulses},
                    {"scenario_events", r.scenario_events}};
+  nlohmann::ordered_json viol = nlohmann::ordered_json::array();
+  for (const LcdViolation& v : r.lcd_violations) {
+    if (viol.size() >= 20) break;
+    viol.push_back({{"t_s", v.t_s}, {"what", v.what}});
+  }
+  j["lcd"] = {{"frames", r.lcd_frames.size()},
+              {"instructions", r.lcd_instructions},
+              {"data_writes", r.lcd_data_writes},
+              {"timing_violations", r.lcd_violation_count},
+              {"first_violations", viol}};
+  j["led_changes"] = r.led_log.size();
+  j["uart2_tx_bytes"] = c.uart2_tx_bytes;
+  j["uart2_rx_bytes"] = c.uart2_rx_bytes;
   return j.dump(2) + "\n";
 }
 

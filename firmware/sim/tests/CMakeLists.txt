@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Datasheet behaviour of the virtual chips, without simavr.
-add_executable(bbx_rig_device_tests test_i2c_devices.cpp test_sram.cpp)
+add_executable(bbx_rig_device_tests test_i2c_devices.cpp test_sram.cpp test_hd44780.cpp)
 target_link_libraries(bbx_rig_device_tests PRIVATE bbx::rig GTest::gtest_main)
 bbx_target_warnings(bbx_rig_device_tests)
 gtest_discover_tests(bbx_rig_device_tests PROPERTIES LABELS rig)

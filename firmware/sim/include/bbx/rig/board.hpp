@@ -3,8 +3,11 @@
 // The simulated black-box board: a real firmware ELF running on simavr's ATmega2560 with the
 // virtual chips of HARDWARE.md wired to it (TWI: MPU-9250 0x68, AK8963 0x0C in bypass, 24AA1025
 // 0x50/0x54 and 0x51/0x55; SPI: 23LC1024 with CS on D49 = PL0 and D48 = PL1; MPU INT on
-// D2 = PE4 = INT4; keypad ladder on A0; UART0 captured; UART0/UART3 fed with paced bytes).
+// D2 = PE4 = INT4; keypad ladder on A0; UART0 captured; UART0/UART3 fed with paced bytes;
+// firmware 2.1 front panel: HD44780 20x4 LCD on port A (D22-D29), four LEDs on PC0-PC3
+// (D37-D34), a Bluetooth module on UART2 (captured, fed with paced bytes)).
 // Errors (bad ELF, missing simavr peripheral) are thrown as std::runtime_error with context.
+#include <bbx/rig/hd44780.hpp>
 #include <bbx/rig/signals.hpp>
 
 #include <cstdint>
@@ -24,6 +27,14 @@ struct BoardConfig {
   std::optional<std::uint32_t> device_serial = 1001;
   double eeprom_write_cycle_s = 5e-3;       ///< 24AA1025 T_WC (datasheet maximum)
   int simavr_log_level = 2;                 ///< simavr LOG_ERROR; its messages go to stderr
+  double lcd_settle_s = 0.05;               ///< an LCD screen unchanged this long is a frame
+};
+
+/// One LED level change (firmware/README.md "LEDs": LED 1-4 on PC0-PC3 = D37-D34, active high).
+struct LedEvent {
+  double t_s = 0.0;
+  int led = 0;  ///< 1..4
+  bool on = false;
 };
 
 enum class StopReason { marker, time_limit, firmware_done, firmware_crashed };
@@ -74,6 +85,7 @@ struct BoardCounters {
   std::uint64_t spi_bytes = 0, spi_bytes_unselected = 0, spi_both_selected = 0,
                 sram_protocol_errors = 0, spi_mode_errors = 0;
   std::uint64_t uart0_rx_bytes = 0, uart3_rx_bytes = 0, uart0_tx_bytes = 0;
+  std::uint64_t uart2_rx_bytes = 0, uart2_tx_bytes = 0;  ///< Bluetooth module (firmware 2.1)
   std::uint64_t uart_baud_mismatch_bytes = 0;  ///< fed while the firmware's UBRR disagreed > 3 %
 };
 
@@ -86,7 +98,7 @@ class Board {
 
   /// Loads the ELF (flash, data, EEPROM sections) into the ATmega2560.
   void load_elf(const std::string& path);
-  /// Bytes arriving on UART `uart` (0 or 3) from t_s on, one byte per 11 bit times at `baud`
+  /// Bytes arriving on UART `uart` (0, 2 = Bluetooth module, or 3) from t_s on, one byte per 11 bit times at `baud`
   /// (simavr's receive pacing), after anything queued before.
   void queue_uart_input(int uart, double t_s, std::string bytes, double baud);
   /// Keypad: A0 voltage from t_s on (millivolts).
@@ -97,6 +109,11 @@ class Board {
   RunResult run(const StopCondition& stop);
 
   [[nodiscard]] const std::string& uart0_output() const;
+  /// What the firmware sent to the Bluetooth module (UART2).
+  [[nodiscard]] const std::string& uart2_output() const;
+  /// The LCD controller on port A (frames, timing violations); run() commits the last frame.
+  [[nodiscard]] const Hd44780& lcd() const;
+  [[nodiscard]] const std::vector<LedEvent>& led_log() const;
   [[nodiscard]] BoardCounters counters() const;
   [[nodiscard]] const std::vector<std::uint8_t>& sram(int chip) const;
   [[nodiscard]] const std::vector<std::uint8_t>& eeprom(int chip) const;

@@ -23,5 +23,6 @@ enum class Button { none, select, up, down, left, right };
 
 /// "select" (also "centre"/"center"), "up", "down", "left", "right", "none".
 [[nodiscard]] std::optional<Button> button_from_name(std::string_view name);
+[[nodiscard]] const char* to_string(Button b);
 
 }  // namespace bbx::rig

@@ -3,6 +3,7 @@
 // One rig run: scenario (libs/sim) -> stimuli and sensor physics -> firmware ELF on the board ->
 // UART0 capture. bbx-rig is a CLI over this.
 #include <bbx/rig/board.hpp>
+#include <bbx/rig/keypad.hpp>
 #include <bbx/rig/scenario_signals.hpp>
 
 #include <cstdint>
@@ -17,6 +18,13 @@ namespace bbx::rig {
 struct SerialInput {
   double t_s = 0.0;
   std::string text;
+};
+
+/// A keypad press scripted on top of the scenario's button events.
+struct KeyPress {
+  double t_s = 0.0;
+  Button button = Button::select;
+  double hold_s = 0.1;  ///< the firmware needs >= 30 ms (two 10 ms samples agreeing)
 };
 
 struct RigParams {
@@ -36,6 +44,13 @@ struct RigParams {
   std::string duty_begin_prefix = "#I acquisition started";
   std::string duty_end_prefix = "#I acquisition ended";
   std::vector<SerialInput> extra_serial;
+  /// Bytes the Bluetooth module passes to UART2 (what a phone sends), at bt_baud.
+  std::vector<SerialInput> bt_input;
+  double bt_baud = 9600.0;  ///< HC-05 data mode default (firmware/README.md "Bluetooth")
+  /// UART the scenario's serial events arrive on: 0 (USB console) or 2 (Bluetooth).
+  int scenario_serial_uart = 0;
+  std::vector<KeyPress> keys;
+  double lcd_settle_s = 0.05;  ///< LCD screen unchanged this long = one frame
   bool keep_latch_log = false;  ///< fill RigRun::mpu_log / mag_log
 };
 
@@ -49,6 +64,11 @@ struct RigRun {
   std::uint64_t pps_pulses = 0;
   std::uint64_t scenario_events = 0;
   std::string uart0;  ///< every byte the firmware sent on UART0
+  std::string uart2;  ///< every byte the firmware sent to the Bluetooth module
+  std::vector<LcdFrame> lcd_frames;
+  std::vector<LcdViolation> lcd_violations;  ///< the first 1000
+  std::uint64_t lcd_violation_count = 0, lcd_instructions = 0, lcd_data_writes = 0;
+  std::vector<LedEvent> led_log;
   std::vector<LatchedMpu> mpu_log;  ///< every MPU data-ready tick (if keep_latch_log)
   std::vector<LatchedMag> mag_log;  ///< every AK8963 measurement (if keep_latch_log)
 };
@@ -57,6 +77,11 @@ struct RigRun {
 /// really held.
 void write_mpu_log_csv(std::ostream& out, const std::vector<LatchedMpu>& log);
 void write_mag_log_csv(std::ostream& out, const std::vector<LatchedMag>& log);
+/// LCD frames as text: a header line "t_s=... display=on|off backlight=on|off", then the four
+/// lines between '|' (docs in firmware/sim/README.md).
+void write_lcd_frames(std::ostream& out, const std::vector<LcdFrame>& frames);
+/// LED changes as CSV: t_s,led,on.
+void write_led_log_csv(std::ostream& out, const std::vector<LedEvent>& log);
 
 /// Throws std::runtime_error (or bbx::sim::ScenarioError) with the failing file in the message.
 [[nodiscard]] RigRun run_rig(const RigParams& params);
