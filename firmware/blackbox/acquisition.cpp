@@ -35,8 +35,9 @@ constexpr int16_t kInvalid = -32768;  // "no valid value" in a record (see READM
 constexpr int16_t kMagNotNew = -32767;
 constexpr uint8_t kImuAttempts = 5;
 constexpr int16_t kClipCounts = 32112;  // 98 % of full scale
-// LCD bytes per 10 ms sample while recording (none in samples with GPS work): about 8 us of CPU
-// per byte (Timer2 interrupt), so at most 0.4 % of a period; a full 84-byte redraw takes 0.21 s.
+// LCD bytes per 10 ms sample while recording, in at most 4 samples of 10 (none with GPS or
+// rollover work): about 8 us of CPU per byte (Timer2 interrupt), at most 0.4 % of a period; a
+// full 84-byte redraw takes about 0.5 s.
 constexpr uint8_t kLcdBytesPerSample = 4;
 
 // Samples recorded as 7 right-aligned ASCII digits, counted up per sample (no division while
@@ -581,8 +582,12 @@ void run() {
       duty_sum_us += dt;
       ++duty_n;
       if (dt > op.max_sample_us) op.max_sample_us = uint16_t(dt > 65535 ? 65535 : dt);
-      if (gps::poll(op.last_mpu_addr, written - 1, edges, false)) {
-        lcd::grant(0);  // the GPS periods are the costliest (README "Resource use")
+      // The LCD refresh only in samples without GPS parsing (the costliest, README "Resource
+      // use") and without rollover soft-float work.
+      const bool integrated = imu_ok && rollover::last_was_integration();
+      if (gps::poll(op.last_mpu_addr, written - 1, edges, false, integrated) || !imu_ok ||
+          !rollover::last_was_light()) {
+        lcd::grant(0);
       } else {
         ui::status_tick(op, written, triggered, count);
         lcd::grant(kLcdBytesPerSample);

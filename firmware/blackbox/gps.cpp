@@ -24,6 +24,12 @@ uint8_t g_len = 0;
 bool g_in_sentence = false;
 bool g_discard = false;
 uint32_t g_dollar_sample = 0;  // sample number when this sentence's '$' was read
+uint32_t g_apply_dollar = 0;   // that of the sentence being applied
+// A sentence completed in a sample with rollover soft-float work waits here for the next call
+// (README "Resource use": no sample carries both); the reading of bytes goes on meanwhile.
+char g_pending[kMaxSentence + 1];
+bool g_has_pending = false;
+uint32_t g_pending_dollar = 0;
 
 uint8_t g_rec[kGpsRecordBytes];   // epoch being assembled (gps_dados layout + v2 bytes)
 uint8_t g_last[kGpsRecordBytes];  // last closed epoch
@@ -193,29 +199,29 @@ bool apply(const char* type, uint32_t mpu_addr, uint32_t now_ms) {
   }
   if (k.bit) {
     g_rec[gpsoff::MASK] |= k.bit;
-    put24(k.at, g_dollar_sample);
+    put24(k.at, g_apply_dollar);
   }
   if ((g_rec[gpsoff::MASK] & (kRmc | kVtg | kGga | kGsa)) == (kRmc | kVtg | kGga | kGsa)) close_epoch(mpu_addr);
   return true;
 }
 
-void finish_sentence(uint32_t mpu_addr, uint32_t now_ms) {
+void finish_sentence(char* line, uint32_t dollar, uint32_t mpu_addr, uint32_t now_ms) {
   g_worked = true;
-  g_line[g_len] = '\0';
-  char* star = strchr(g_line, '*');
+  g_apply_dollar = dollar;
+  char* star = strchr(line, '*');
   if (!star || star[1] == '\0' || star[2] == '\0' || star[3] != '\0') {
     ++stats.sentences_bad;
     return;
   }
   const int8_t h1 = hex_value(star[1]), h2 = hex_value(star[2]);
   uint8_t sum = 0;
-  for (const char* p = g_line; p < star; ++p) sum ^= uint8_t(*p);
+  for (const char* p = line; p < star; ++p) sum ^= uint8_t(*p);
   if (h1 < 0 || h2 < 0 || sum != uint8_t((h1 << 4) | h2)) {
     ++stats.sentences_bad;
     return;
   }
   *star = '\0';
-  split(g_line);
+  split(line);
   const char* id = field(0);  // e.g. "GPRMC", "GNGGA"
   if (strlen(id) != 5 || !apply(id + 2, mpu_addr, now_ms)) {
     ++stats.sentences_bad;
@@ -232,9 +238,13 @@ void begin() {
   memset(g_last, 0, sizeof g_last);
 }
 
-bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo) {
+bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo, bool defer) {
   const uint32_t now = millis();
   g_worked = false;
+  if (g_has_pending && !defer) {
+    g_has_pending = false;
+    finish_sentence(g_pending, g_pending_dollar, mpu_addr, now);
+  }
   if (g_pps) {
     noInterrupts();
     const uint32_t e = g_pps_edges, us = g_pps_us;
@@ -247,7 +257,8 @@ bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo) {
     g_pps_pending = g_recording;
     if (g_recording) ++stats.pps_edges;
   }
-  if (g_open && !g_in_sentence && now - g_last_byte_ms > kBurstGapMs) close_epoch(mpu_addr);
+  if (g_open && !g_in_sentence && !g_has_pending && !defer && now - g_last_byte_ms > kBurstGapMs)
+    close_epoch(mpu_addr);
   // Bounded: at most one receive ring (64 bytes) per call.
   for (uint8_t budget = 0; budget < 64 && Serial3.available() > 0; ++budget) {
     const int v = Serial3.read();
@@ -267,8 +278,20 @@ bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo) {
     if (c == '\r') continue;
     if (c == '\n') {
       g_in_sentence = false;
-      if (g_discard) ++stats.sentences_bad;
-      else finish_sentence(mpu_addr, now);
+      g_line[g_len] = '\0';
+      if (g_discard) {
+        ++stats.sentences_bad;
+      } else if (defer && !g_has_pending) {
+        memcpy(g_pending, g_line, g_len + 1u);
+        g_pending_dollar = g_dollar_sample;
+        g_has_pending = true;
+      } else {
+        if (g_has_pending) {  // two in one sample (only garbage is that short): keep the order
+          g_has_pending = false;
+          finish_sentence(g_pending, g_pending_dollar, mpu_addr, now);
+        }
+        finish_sentence(g_line, g_dollar_sample, mpu_addr, now);
+      }
       continue;
     }
     if (uint8_t(c) < 0x20 || uint8_t(c) > 0x7E || g_len >= kMaxSentence) {
@@ -281,6 +304,7 @@ bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo) {
 }
 
 void begin_recording() {
+  g_has_pending = false;
   g_open = false;  // an epoch begun before 'S' has no sample stamps: not stored
   g_recording = true;
   g_next_slot = 0;
@@ -291,6 +315,10 @@ void begin_recording() {
 }
 void end_recording(uint32_t mpu_addr) {
   detachInterrupt(digitalPinToInterrupt(kPinGpsPps));
+  if (g_has_pending) {
+    g_has_pending = false;
+    finish_sentence(g_pending, g_pending_dollar, mpu_addr, millis());
+  }
   close_epoch(mpu_addr);
   g_recording = false;
 }

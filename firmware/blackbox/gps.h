@@ -28,9 +28,11 @@ void begin();
 // sample: its sample number (0-based since 'S'); edges: mpu::data_ready_edges() captured for
 // that sample (maps a PPS edge to a sample). When echo is set every received byte is copied to
 // UART0 (test modes 9 and 11).
-// Returns true when this call parsed a sentence or closed an epoch (the costly part: the
-// acquisition keeps the LCD refresh out of such sample periods).
-bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo);
+// defer: this sample already carries rollover soft-float work; a sentence completed now is parsed
+// at the next call (bytes are still read, so '$' stamps keep their sample). Returns true when
+// this call parsed a sentence or closed an epoch (the costly part: the acquisition keeps the LCD
+// refresh out of such sample periods).
+bool poll(uint32_t mpu_addr, uint32_t sample, uint32_t edges, bool echo, bool defer = false);
 inline void poll_idle(bool echo = false) { poll(0xFFFFFUL, 0, 0, echo); }
 void begin_recording();
 void end_recording(uint32_t mpu_addr);  // closes (and stores) the open epoch

@@ -87,6 +87,9 @@ ISR(TIMER2_COMPA_vect) {
     g_scan = uint8_t(i + 1 >= kCells ? 0 : i + 1);
   }
   if (g_budget != kUnlimited) --g_budget;
+  // The next byte >= 100 us after this one even if this interrupt came late (another ISR).
+  TCNT2 = 0;
+  TIFR2 = _BV(OCF2A);
 }
 
 void begin() {

@@ -18,7 +18,8 @@ void set(Led led, Mode m);
 inline void set(Led led, bool on) { set(led, on ? Mode::on : Mode::off); }
 // A GPS epoch closed: valid = RMC status 'A'.
 void gps_epoch(bool valid);
-// Cheap housekeeping (blink phase, GPS fix timeout); called from console::poll.
+// Blinking runs from a Timer1 interrupt (4 Hz). poll() is the GPS fix timeout, called from
+// console::poll.
 void poll();
 // Test mode t1: direct drive, bypassing the modes above (restored by restore()).
 void raw(uint8_t mask);

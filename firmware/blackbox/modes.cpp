@@ -128,8 +128,13 @@ void test_bt_echo() {
   out.println(F(" Bd: bytes from the module come back to it and appear here; x or a button ends"));
   ui::lines(F("t13 Blue Tooth"), F("eco na UART2"), F("9600 Bd"), F("botao: termina"));
   uint32_t n = 0;
-  while (!console::stop_requested(true)) {
+  // UART2 is read here, not by the console parser; only UART0 'x' or the keypad end the mode.
+  while (true) {
     wdt_reset();
+    bool stop = console::keypad_now() != console::kBtnNone;
+    while (Serial.available() > 0)
+      if (Serial.read() == 'x') stop = true;
+    if (stop) break;
     while (Serial2.available() > 0) {
       const uint8_t c = uint8_t(Serial2.read());
       Serial2.write(c);
@@ -138,6 +143,7 @@ void test_bt_echo() {
     }
     power::idle();
   }
+  console::keypad_sync();
   console::begin_line('I');
   out.print(F("t13 end: bytes echoed="));
   out.println(n);

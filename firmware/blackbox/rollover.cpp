@@ -132,5 +132,13 @@ bool update(const int16_t acc[3], const int16_t gyro[3]) {
 float tilt_deg() { return g_tilt; }
 float rate_dps() { return (g_rate2 > 0 ? sqrtf(g_rate2) : 0.0f) * (180.0f / 3.14159265f); }
 float peak_tilt_deg() { return g_peak; }
+bool last_was_integration() {
+  const uint8_t phase = g_count == 0 ? kEvery - 1 : uint8_t(g_count - 1);
+  return g_ok && (phase & 1);
+}
+bool last_was_light() {
+  const uint8_t phase = g_count == 0 ? kEvery - 1 : uint8_t(g_count - 1);  // of the last update
+  return !g_ok || (!(phase & 1) && phase != 0);
+}
 
 }  // namespace rollover

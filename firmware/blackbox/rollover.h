@@ -24,5 +24,9 @@ bool update(const int16_t acc[3], const int16_t gyro[3]);
 float tilt_deg();   // current tilt from the power-on attitude
 float rate_dps();   // current horizontal rate
 float peak_tilt_deg();
+// True when the last update() did no soft-float work (an even sample other than the slow step):
+// the acquisition gives such samples the LCD refresh (duty goal, README "Resource use").
+bool last_was_light();
+bool last_was_integration();  // the last update() integrated (an odd sample): the costly one
 
 }  // namespace rollover

@@ -100,13 +100,14 @@ void status_begin() {
 }
 
 void status_tick(const OpRecord& op, uint32_t written, bool triggered, const char* samples_ascii) {
-  // One field per call, 25 periods apart: each field refreshes once a second and no period pays
-  // for more than one (the costliest, memory left, is five 16-bit divisions).
+  // One field per call, 10 calls apart (calls come in 4 of 10 samples): each field refreshes
+  // about once a second and no sample pays for more than one (the costliest, memory left, is
+  // five 16-bit divisions).
   if (g_wait) {
     --g_wait;
     return;
   }
-  g_wait = 24;
+  g_wait = 9;
   switch (g_job) {
     case 0: lcd::text(1, 13, samples_ascii); break;
     case 1:

@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--lcd-settle", p.lcd_settle_s, "seconds a screen must stay unchanged to be a frame")
       ->capture_default_str();
   app.add_option("--led-log", led_path, "CSV of every LED change (t_s,led,on)");
+  std::string duty_path;
+  app.add_option("--duty-csv", duty_path, "CSV of the core's awake fraction in every sample period");
   CLI11_PARSE(app, argc, argv);
   p.gps_pps = !no_pps;
   if (device_serial < 0) p.device_serial.reset();
@@ -93,6 +95,10 @@ int main(int argc, char** argv) {
     write_csv(bt_out_path, [&](std::ostream& f) { f << r.uart2; });
     write_csv(lcd_path, [&](std::ostream& f) { bbx::rig::write_lcd_frames(f, r.lcd_frames); });
     write_csv(led_path, [&](std::ostream& f) { bbx::rig::write_led_log_csv(f, r.led_log); });
+    write_csv(duty_path, [&](std::ostream& f) {
+      f << "period,awake_fraction\n";
+      for (std::size_t i = 0; i < r.run.duty.periods.size(); ++i) f << i << ',' << r.run.duty.periods[i] << '\n';
+    });
     if (!report_path.empty()) {
       std::ofstream rep(report_path);
       rep << bbx::rig::rig_report_json(p, r);

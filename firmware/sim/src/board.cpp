@@ -569,6 +569,14 @@ RunResult Board::run(const StopCondition& stop) {
     d.max_awake = *worst;
     d.max_awake_window = static_cast<std::uint64_t>(worst - s.window_awake.begin());
     d.p99_awake = percentile(s.window_awake, 0.99);
+    d.periods = s.window_awake;
+    std::vector<std::pair<std::uint64_t, double>> all;
+    all.reserve(s.window_awake.size());
+    for (std::size_t i = 0; i < s.window_awake.size(); ++i) all.emplace_back(i, s.window_awake[i]);
+    const std::size_t n = std::min<std::size_t>(10, all.size());
+    std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n), all.end(),
+                      [](const auto& a, const auto& b) { return a.second > b.second; });
+    d.worst.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n));
   }
   d.services = s.service_us.size();
   if (d.services > 0) {

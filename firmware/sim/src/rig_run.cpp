@@ -81,11 +81,11 @@ RigRun run_rig(const RigParams& p) {
   }
 
   for (const SerialInput& in : p.extra_serial) {
-    board.queue_uart_input(0, in.t_s, in.text, console_baud);
+    board.queue_uart_input(0, in.t_s, in.text, in.baud > 0.0 ? in.baud : console_baud);
     ++out.scenario_events;
   }
   for (const SerialInput& in : p.bt_input) {
-    board.queue_uart_input(2, in.t_s, in.text, p.bt_baud);
+    board.queue_uart_input(2, in.t_s, in.text, in.baud > 0.0 ? in.baud : p.bt_baud);
     ++out.scenario_events;
   }
   for (const KeyPress& k : p.keys) {
@@ -201,6 +201,9 @@ std::string rig_report_json(const RigParams& p, const RigRun& r) {
                {"max_int_to_first_sleep_us", d.max_service_us},
                {"mean_int_to_ack_us", d.mean_ack_us},
                {"max_int_to_ack_us", d.max_ack_us}};
+  nlohmann::ordered_json worst = nlohmann::ordered_json::array();
+  for (const auto& [i, f] : d.worst) worst.push_back({{"period", i}, {"awake_fraction", f}});
+  j["duty"]["worst_periods"] = worst;
   const BoardCounters& c = r.counters;
   j["counters"] = {{"i2c_starts", c.i2c_starts},
                    {"i2c_address_nacks", c.i2c_address_nacks},

@@ -47,4 +47,13 @@ if(TARGET bbx_firmware_elf AND TARGET bbx::rig_scenario AND TARGET bbx::parse)
   endif()
   add_test(NAME e2e.rig_short_crash COMMAND bbx_rig_e2e_tests)
   set_tests_properties(e2e.rig_short_crash PROPERTIES LABELS e2e)
+  # Front panel (issue 16): LCD menus by keypad, Bluetooth console and dump, test modes.
+  add_executable(bbx_rig_front_panel_tests test_front_panel.cpp)
+  add_dependencies(bbx_rig_front_panel_tests bbx_firmware_elf)
+  target_compile_definitions(bbx_rig_front_panel_tests PRIVATE
+    BBX_FIRMWARE_ELF="${fw_dir}/blackbox.elf" BBX_RIG_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(bbx_rig_front_panel_tests PRIVATE bbx::rig_scenario bbx::parse GTest::gtest_main)
+  bbx_target_warnings(bbx_rig_front_panel_tests)
+  add_test(NAME e2e.rig_front_panel COMMAND bbx_rig_front_panel_tests)
+  set_tests_properties(e2e.rig_front_panel PROPERTIES LABELS e2e)
 endif()

@@ -91,6 +91,59 @@ TEST_F(E2eShortCrash, EveryRecordIsALatchedTickInOrderWithoutGaps) {
   EXPECT_EQ(mismatches, 0u);
 }
 
+// Issue 16 acceptance 3: the LED pin log over the crash against firmware/README.md "LEDs":
+// 1 ready (off while a mode runs), 2 record (on from the first to the last recorded tick),
+// 3 GPS fix, 4 event (on at the trigger sample, blinking 2 Hz once the event is locked: this
+// 40 km/h crash is above the 25 km/h lock threshold). Times are the ticks the virtual MPU latched.
+bool led_at(const std::vector<LedEvent>& log, int led, double t) {
+  bool on = false;
+  for (const LedEvent& e : log)
+    if (e.led == led && e.t_s <= t) on = e.on;
+  return on;
+}
+std::vector<double> edges(const std::vector<LedEvent>& log, int led, bool on) {
+  std::vector<double> t;
+  for (const LedEvent& e : log)
+    if (e.led == led && e.on == on) t.push_back(e.t_s);
+  return t;
+}
+
+TEST_F(E2eShortCrash, LedsFollowTheirDocumentedMeaningsOverTheCrash) {
+  const auto& samples = parsed_->imu.samples;
+  const auto& log = run_->mpu_log;
+  std::size_t j = 0;
+  while (j < log.size() && !same_raw(samples.front(), log[j])) ++j;
+  ASSERT_LT(j + samples.size(), log.size() + 1);
+  ASSERT_TRUE(parsed_->imu.trigger_sample.has_value());
+  const double first = log[j].t_s, last = log[j + samples.size() - 1].t_s;
+  const double trigger = log[j + static_cast<std::size_t>(*parsed_->imu.trigger_sample)].t_s;
+  const auto& leds = run_->led_log;
+  // 1 ready: on at the menu before o1 (sent at 0.5 s), off while o1 runs (the run stops at the
+  // dump's end marker, before o1 returns to the menu).
+  EXPECT_TRUE(led_at(leds, 1, 0.45));
+  EXPECT_FALSE(led_at(leds, 1, (first + last) / 2));
+  // 2 record: one on edge just before the first recorded tick, one off edge just after the last.
+  const auto on2 = edges(leds, 2, true), off2 = edges(leds, 2, false);
+  ASSERT_EQ(on2.size(), 1u);
+  ASSERT_EQ(off2.size(), 1u);
+  EXPECT_GE(on2[0], first - 0.010);
+  EXPECT_LE(on2[0], first);
+  EXPECT_GE(off2[0], last);
+  EXPECT_LE(off2[0], last + 0.010);
+  // 3 GPS: the scenario's receiver has a fix throughout the recording.
+  EXPECT_TRUE(led_at(leds, 3, (first + last) / 2));
+  // 4 event: off before the trigger, on within the trigger sample's service, then blinking.
+  EXPECT_FALSE(led_at(leds, 4, trigger - 0.001));
+  const auto on4 = edges(leds, 4, true), off4 = edges(leds, 4, false);
+  ASSERT_FALSE(on4.empty());
+  EXPECT_GE(on4[0], trigger);
+  EXPECT_LE(on4[0], trigger + 0.010);
+  EXPECT_TRUE(led_at(leds, 4, last));  // steady until the event is stored and locked
+  ASSERT_GE(off4.size(), 4u) << "event LED does not blink after the lock";
+  for (std::size_t k = 1; k < off4.size(); ++k) EXPECT_NEAR(off4[k] - off4[k - 1], 0.5, 0.005);
+  EXPECT_GT(off4.front(), last);
+}
+
 TEST_F(E2eShortCrash, TriggerWithinOneSampleOfTruth) {
   const auto& samples = parsed_->imu.samples;
   const auto& log = run_->mpu_log;

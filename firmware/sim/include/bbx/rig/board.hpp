@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bbx::rig {
@@ -55,6 +56,9 @@ struct DutyStats {
   double max_awake = 0.0;
   std::uint64_t max_awake_window = 0;  ///< index of that period (0 = first after the window opened)
   double p99_awake = 0.0;
+  std::vector<double> periods;  ///< awake fraction of every period, in order
+  /// The 10 costliest periods, worst first: (index, awake fraction).
+  std::vector<std::pair<std::uint64_t, double>> worst;
   std::uint64_t services = 0;       ///< INT rises followed by a sleep before the next rise
   double mean_service_us = 0.0;     ///< INT rise -> first sleep (firmware may sleep mid-sample)
   double max_service_us = 0.0;

@@ -18,6 +18,7 @@ namespace bbx::rig {
 struct SerialInput {
   double t_s = 0.0;
   std::string text;
+  double baud = 0.0;  ///< line rate of these bytes; 0: the port's (UART0 115200, UART2 bt_baud)
 };
 
 /// A keypad press scripted on top of the scenario's button events.
