@@ -1,7 +1,7 @@
 // HD44780-compatible 20x4 character LCD, 4-bit, write-only (R/W held low), on port A:
 // PA0 = D22 = E, PA1 = D23 = RS, PA2 = D24 = R/W, PA3 = D25 = backlight, PA4-PA7 = D26-D29 =
 // DB4-DB7 (Defs.h LCD_E 1, LCD_RS 2, LCD_RW 4, LCD_BL 8 are the low bits of one port).
-// Text goes into a shadow buffer; a Timer2 interrupt every 100 us (thesis 3.4: Timer2 drives the
+// Text goes into a shadow buffer; a Timer2 interrupt every 100 us (thesis section 3.4: Timer2 drives the
 // LCD) sends one byte of the cells that changed (a DDRAM address or a character). 100 us covers
 // the 37 us execution time (HD44780U Table 6, fOSC 270 kHz) down to fOSC ~100 kHz; clear and
 // home (1.52 ms) are used only at begin(). The refresh can be limited to a number of bytes

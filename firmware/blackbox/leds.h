@@ -1,4 +1,4 @@
-// The four status LEDs (thesis 3.1 item 6; pins are a bbx choice, firmware/README.md "LEDs"):
+// The four status LEDs (thesis section 3.1 item 6; pins are a bbx choice, firmware/README.md "LEDs"):
 // PC0-PC3 = D37-D34, active high (LED + resistor to GND). Meanings:
 //   1 ready   on: booted, every chip answered; blinking 2 Hz: a chip did not answer (see #E lines)
 //   2 record  on while an acquisition records samples (from sample 0 to the stop)

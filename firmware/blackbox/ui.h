@@ -1,4 +1,4 @@
-// What the LCD shows (thesis 3.4, Fig. 3.4 "Selecionar com LCD"): the mode menus, the live
+// What the LCD shows (thesis section 3.4, Fig. 3.4 "Selecionar com LCD"): the mode menus, the live
 // acquisition status, the factory calibration's prompts and the outcome of a mode. Texts are in
 // Portuguese like the seed's interface (ASCII only: the HD44780 ROM A00 has no accented letters);
 // the serial console stays in English. Layouts: firmware/README.md "LCD".

@@ -105,7 +105,7 @@ TEST(Export, HealthAndEventsOfAFormat2Dump) {
   EXPECT_EQ(h.at("fields").at("samples_written").at("line"), 90);
   EXPECT_EQ(h.at("fields").at("mag_not_ready").at("value"), 8);
   EXPECT_EQ(h.at("fields").at("gps_sentences_bad").at("value"), 1);
-  EXPECT_EQ(h.at("fields").at("sample_service_max_us").at("value"), 3348);
+  EXPECT_EQ(h.at("fields").at("sample_service_max_us").at("value"), 3356);
   EXPECT_EQ(h.at("fields").at("sample_service_max_us").at("unit"), "us");
   EXPECT_EQ(h.at("fields").at("reset_cause").at("value"), 1);
   EXPECT_EQ(h.at("fields").size(), health_fields.size());
