@@ -32,7 +32,9 @@ if(BBX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Libraries (data flows one way: parse -> calib / fusion; sim feeds tests and the rig).
+# Libraries (data flows one way: parse -> calib / fusion; sim feeds tests and the rig; platform and
+# imu are the floor below them all).
+add_subdirectory(libs/platform)
 add_subdirectory(libs/imu)
 add_subdirectory(libs/parse)
 add_subdirectory(libs/io)

@@ -2,6 +2,7 @@
 include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 find_package(GTest REQUIRED)
 include(GoogleTest)
+add_subdirectory(platform)
 add_subdirectory(imu)
 add_subdirectory(parse)
 add_subdirectory(sim)

@@ -19,7 +19,7 @@ add_library(bbx_fusion
 )
 add_library(bbx::fusion ALIAS bbx_fusion)
 target_include_directories(bbx_fusion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bbx_fusion PUBLIC bbx::imu bbx::parse bbx::calib bbx::io Eigen3::Eigen fmt::fmt
+target_link_libraries(bbx_fusion PUBLIC bbx::imu bbx::platform bbx::parse bbx::calib bbx::io Eigen3::Eigen fmt::fmt
                                          nlohmann_json::nlohmann_json PRIVATE bbx::version)
 target_compile_features(bbx_fusion PUBLIC cxx_std_20)
 bbx_target_warnings(bbx_fusion)

@@ -10,5 +10,5 @@ add_library(bbx_io
 add_library(bbx::io ALIAS bbx_io)
 target_include_directories(bbx_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(bbx_io PUBLIC cxx_std_20)
-target_link_libraries(bbx_io PRIVATE bbx::parse)
+target_link_libraries(bbx_io PRIVATE bbx::platform)
 bbx_target_warnings(bbx_io)

@@ -13,21 +13,18 @@ add_library(bbx_parse
   src/gps_log.cpp
   src/gps_records.cpp
   src/grammar.cpp
-  src/huge_pages.cpp
   src/imu_csv_reader.cpp
   src/imu_csv_writer.cpp
   src/imu_header.cpp
   src/imu_log.cpp
   src/imu_records.cpp
   src/named_fields.cpp
-  src/ordered_writer.cpp
   src/parse_verdict.cpp
   src/read_file.cpp
   src/record_fields.cpp
   src/records.cpp
   src/ring.cpp
   src/section_machine.cpp
-  src/sha256.cpp
 )
 add_library(bbx::parse ALIAS bbx_parse)
 target_include_directories(bbx_parse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -35,6 +32,5 @@ target_include_directories(bbx_parse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_compile_features(bbx_parse PUBLIC cxx_std_20)
 target_link_libraries(bbx_parse
   PUBLIC bbx::imu Eigen3::Eigen  # imported target: its headers are SYSTEM includes
-         Threads::Threads
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto bbx::version)
+  PRIVATE bbx::platform fmt::fmt nlohmann_json::nlohmann_json bbx::version)
 bbx_target_warnings(bbx_parse)

@@ -11,7 +11,6 @@ add_executable(bbx_parse_tests
   imu_csv_test.cpp
   owned_input_test.cpp
   gps_fix_time_test.cpp
-  ordered_writer_test.cpp
   gps_utc_test.cpp
 )
 target_link_libraries(bbx_parse_tests PRIVATE bbx::parse fmt::fmt GTest::gtest GTest::gtest_main)

@@ -8,8 +8,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <bbx/parse/huge_pages.hpp>
-#include <bbx/parse/sha256.hpp>
+#include <bbx/platform/huge_pages.hpp>
+#include <bbx/platform/sha256.hpp>
 
 namespace bbx::io {
 
@@ -53,7 +53,7 @@ std::string read_all(int fd, const std::string& name, std::uint64_t expected,
     // Room for the whole file plus the chunk of the read that finds the end, so the buffer is
     // never regrown (a regrowth copies it and holds it twice).
     bytes.reserve(static_cast<std::size_t>(expected) + chunk);
-    parse::advise_huge_pages(bytes.data(), bytes.capacity());  // a hint (huge_pages.hpp)
+    platform::advise_huge_pages(bytes.data(), bytes.capacity());  // a hint (huge_pages.hpp)
   }
   std::size_t used = 0;
   for (;;) {
@@ -112,7 +112,7 @@ Input read_input(const std::string& path, const ReadParams& params) {
   in.id = {static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino), true};
   in.bytes = read_all(fd.get(), name, S_ISREG(st.st_mode) ? static_cast<std::uint64_t>(st.st_size) : 0,
                       params.max_bytes);
-  in.sha256 = parse::sha256_hex(in.bytes);
+  in.sha256 = platform::sha256_hex(in.bytes);
   in.kind = classify(in.bytes);
   return in;
 }

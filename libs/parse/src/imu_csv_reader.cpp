@@ -1,7 +1,7 @@
 // The imu.csv reader (docs/bbx-parse.md "Reading imu.csv"): strict, every problem named with its
 // line and column, never a zero-filled or invented row.
 #include <bbx/parse/imu_csv.hpp>
-#include <bbx/parse/huge_pages.hpp>
+#include <bbx/platform/huge_pages.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -47,7 +47,7 @@ class Reader {
     const std::string_view body = pos_ < in_.size() ? in_.substr(pos_) : std::string_view{};
     const auto rows = static_cast<std::size_t>(std::count(body.begin(), body.end(), '\n')) + 1;
     t.samples.reserve(rows);
-    advise_huge_pages(t.samples.data(), t.samples.capacity() * sizeof(imu::ImuSample));
+    platform::advise_huge_pages(t.samples.data(), t.samples.capacity() * sizeof(imu::ImuSample));
     while (next(line, no)) row(line, no, t.samples.emplace_back());
     return t;
   }

@@ -6,7 +6,7 @@
 #include <array>
 #include <string>
 
-#include <bbx/parse/ordered_writer.hpp>
+#include <bbx/platform/ordered_writer.hpp>
 
 #include "number_text.hpp"
 
@@ -89,9 +89,9 @@ void write_imu_csv(std::ostream& out, std::span<const imu::ImuSample> samples,
   header += '\n';
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
   // Rows in chunks of about 1 MiB of text, formatted on worker threads, written in order
-  // (bbx/parse/ordered_writer.hpp): the same bytes as one sequential pass.
+  // (bbx/platform/ordered_writer.hpp): the same bytes as one sequential pass.
   constexpr std::size_t rows_per_chunk = 8192;
-  OrderedWriter writer(out);
+  platform::OrderedWriter writer(out);
   for (std::size_t b = 0; b < samples.size(); b += rows_per_chunk) {
     const auto rows = samples.subspan(b, std::min(rows_per_chunk, samples.size() - b));
     writer.submit([rows, &c](std::string& text) { append_rows(text, rows, c); });

@@ -3,8 +3,8 @@
 // bytes, checksum) and handed to their section's decoder (section_decoders.hpp); after the input,
 // the section logs are finished (section_logs.hpp). Never throws on content.
 #include <bbx/parse/dump.hpp>
-#include <bbx/parse/huge_pages.hpp>
-#include <bbx/parse/sha256.hpp>
+#include <bbx/platform/huge_pages.hpp>
+#include <bbx/platform/sha256.hpp>
 
 #include <algorithm>
 #include <array>
@@ -55,7 +55,7 @@ class Parser {
           constexpr std::size_t release_step = std::size_t{8} << 20;
           if (owned_ != nullptr) {
             const auto behind = static_cast<std::size_t>(owned_ + offset - released_);
-            if (behind >= release_step) released_ = release_pages(released_, behind);
+            if (behind >= release_step) released_ = platform::release_pages(released_, behind);
           }
           line(t, n);
         });
@@ -222,7 +222,7 @@ class Parser {
     if (s == SectionId::m) {
       // A sample line is at least ~24 bytes; most are ~60: reserve once for the common case.
       imu_.reserve((in_.size() - std::min(in_.size(), line_offset_)) / 48);
-      advise_huge_pages(imu_.data(), imu_.capacity() * sizeof(imu::ImuSample));
+      platform::advise_huge_pages(imu_.data(), imu_.capacity() * sizeof(imu::ImuSample));
     }
     seen_[sidx(s)] = true;
     seen_line_[sidx(s)] = no;
@@ -382,7 +382,7 @@ ParseResult parse_dump(std::string_view bytes, const ParseOptions& options) {
   ParseResult r;
   r.source_name = options.source_name;
   r.input_bytes = bytes.size();
-  r.input_sha256 = options.input_sha256.empty() ? sha256_hex(bytes) : options.input_sha256;
+  r.input_sha256 = options.input_sha256.empty() ? platform::sha256_hex(bytes) : options.input_sha256;
   Parser(bytes, r).run();
   return r;
 }
@@ -391,7 +391,7 @@ ParseResult parse_dump_owned(std::string&& bytes, const ParseOptions& options) {
   ParseResult r;
   r.source_name = options.source_name;
   r.input_bytes = bytes.size();
-  r.input_sha256 = options.input_sha256.empty() ? sha256_hex(bytes) : options.input_sha256;
+  r.input_sha256 = options.input_sha256.empty() ? platform::sha256_hex(bytes) : options.input_sha256;
   std::string owned = std::move(bytes);
   Parser(owned, r).run();
   return r;

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include <bbx/parse/ordered_writer.hpp>
+#include <bbx/platform/ordered_writer.hpp>
 
 #include <bbx/fusion/fuse.hpp>
 
@@ -17,7 +17,7 @@ inline constexpr const char* orientation_csv_header =
 
 /// Incremental writer (for fuse()'s streaming form): header on construction, one line per
 /// write(); lines are formatted in chunks on a worker thread and written in order
-/// (bbx/parse/ordered_writer.hpp). finish() writes the rest (also done by the destructor, errors
+/// (bbx/platform/ordered_writer.hpp). finish() writes the rest (also done by the destructor, errors
 /// ignored there). Check the stream's state after finish().
 class OrientationCsvWriter {
  public:
@@ -30,7 +30,7 @@ class OrientationCsvWriter {
  private:
   void submit_pending();
   std::vector<OrientationSample> pending_;
-  parse::OrderedWriter writer_;
+  platform::OrderedWriter writer_;
 };
 
 /// Writes the header line and one line per sample ("\n" line ends).

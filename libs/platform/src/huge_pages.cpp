@@ -1,4 +1,4 @@
-#include <bbx/parse/huge_pages.hpp>
+#include <bbx/platform/huge_pages.hpp>
 
 #include <cstdint>
 
@@ -6,7 +6,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace bbx::parse {
+namespace bbx::platform {
 
 void advise_huge_pages(void* data, std::size_t bytes) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -37,4 +37,4 @@ char* release_pages(char* data, std::size_t bytes) noexcept {
 #endif
 }
 
-}  // namespace bbx::parse
+}  // namespace bbx::platform

@@ -4,9 +4,9 @@
 #include <string>
 #include <string_view>
 
-namespace bbx::parse {
+namespace bbx::platform {
 
 /// Throws std::runtime_error if libcrypto fails (it does not on valid input).
 [[nodiscard]] std::string sha256_hex(std::string_view bytes);
 
-}  // namespace bbx::parse
+}  // namespace bbx::platform

@@ -10,7 +10,7 @@
 #include <ostream>
 #include <string>
 
-namespace bbx::parse {
+namespace bbx::platform {
 
 class OrderedWriter {
  public:
@@ -41,4 +41,4 @@ class OrderedWriter {
   std::unique_ptr<Shared> shared_;
 };
 
-}  // namespace bbx::parse
+}  // namespace bbx::platform

@@ -1,4 +1,4 @@
-#include <bbx/parse/ordered_writer.hpp>
+#include <bbx/platform/ordered_writer.hpp>
 
 #include <algorithm>
 #include <condition_variable>
@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-namespace bbx::parse {
+namespace bbx::platform {
 
 namespace {
 
@@ -146,4 +146,4 @@ void OrderedWriter::finish() {
   }
 }
 
-}  // namespace bbx::parse
+}  // namespace bbx::platform

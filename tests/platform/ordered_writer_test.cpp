@@ -9,9 +9,9 @@
 #include <string>
 #include <thread>
 
-#include <bbx/parse/ordered_writer.hpp>
+#include <bbx/platform/ordered_writer.hpp>
 
-namespace bbx::parse {
+namespace bbx::platform {
 namespace {
 
 // Chunk i is "i:" followed by i % 7 + 1 letters; later chunks often finish first (they sleep less).
@@ -64,4 +64,4 @@ TEST(OrderedWriter, EmptyRunWritesNothing) {
 }
 
 }  // namespace
-}  // namespace bbx::parse
+}  // namespace bbx::platform

@@ -6,7 +6,7 @@
 // measured gain: bench/README.md.
 #include <cstddef>
 
-namespace bbx::parse {
+namespace bbx::platform {
 
 void advise_huge_pages(void* data, std::size_t bytes) noexcept;
 
@@ -16,4 +16,4 @@ void advise_huge_pages(void* data, std::size_t bytes) noexcept;
 /// next call should start. Lowers the peak memory of a parse that owns its input.
 char* release_pages(char* data, std::size_t bytes) noexcept;
 
-}  // namespace bbx::parse
+}  // namespace bbx::platform

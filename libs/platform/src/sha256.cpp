@@ -1,4 +1,4 @@
-#include <bbx/parse/sha256.hpp>
+#include <bbx/platform/sha256.hpp>
 
 #include <array>
 #include <memory>
@@ -6,7 +6,7 @@
 
 #include <openssl/evp.h>
 
-namespace bbx::parse {
+namespace bbx::platform {
 
 std::string sha256_hex(std::string_view bytes) {
   const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(),
@@ -28,4 +28,4 @@ std::string sha256_hex(std::string_view bytes) {
   return out;
 }
 
-}  // namespace bbx::parse
+}  // namespace bbx::platform
