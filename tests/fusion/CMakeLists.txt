@@ -5,6 +5,7 @@ add_executable(bbx_fusion_tests
   bbx_ahrs_test.cpp
   fixed_format_test.cpp
   fuse_behaviour_test.cpp
+  fuse_blocks_test.cpp
   octave_reference_test.cpp
   paper_equations_test.cpp
   tilt_at_rest_test.cpp

@@ -1,5 +1,6 @@
 // imu.csv: the writer against the plain formatters (fmt `{:.9g}` / `{:.6f}`), the reader's
-// strictness (every rejection names line and column) and the round trip writer -> reader.
+// strictness (every rejection names line and column), the round trip writer -> reader and the
+// block reader against the table reader.
 #include <bbx/parse/dump.hpp>
 #include <bbx/parse/imu_csv.hpp>
 
@@ -283,6 +284,71 @@ TEST(ImuCsv, ReaderRejectsWithLineAndColumn) {
       EXPECT_NE(e.message().find(c.says), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(fmt::format("in.csv:{}:{}:", c.line, c.column)),
                 std::string::npos);
+    }
+  }
+}
+
+// The block reader is the table reader (read_imu_csv is built on it): the same rows whatever the
+// block size, the same first error; the t_s pass gives every row's t_s, or nullopt only where
+// read() rejects a row.
+TEST(ImuCsvReader, BlocksAreTheTableAndTheTsPassItsTimes) {
+  const ParseResult r = parse_dump_file(test::testdata("rig/simulation_1/dump.txt"));
+  std::ostringstream out;
+  write_imu_csv(out, r);
+  const std::string text = out.str();
+  const ImuCsvTable whole = read_imu_csv(text, "imu.csv");
+  for (const std::size_t block : {std::size_t{1}, std::size_t{7}, std::size_t{4096}, std::size_t{1} << 20}) {
+    ImuCsvReader reader(text, "imu.csv");
+    const auto t_s = reader.t_s_column();
+    ASSERT_TRUE(t_s.has_value());
+    ASSERT_EQ(t_s->size(), whole.samples.size());
+    std::vector<imu::ImuSample> rows, part;
+    while (reader.read(part, block)) {
+      ASSERT_LE(part.size(), block);
+      rows.insert(rows.end(), part.begin(), part.end());
+    }
+    ASSERT_EQ(rows.size(), whole.samples.size()) << "block " << block;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      ASSERT_EQ(rows[i].t_s, whole.samples[i].t_s);
+      ASSERT_EQ((*t_s)[i], whole.samples[i].t_s);
+      ASSERT_EQ(rows[i].accel_mps2, whole.samples[i].accel_mps2);
+      ASSERT_EQ(rows[i].mag_raw, whole.samples[i].mag_raw);
+      ASSERT_EQ(rows[i].line, whole.samples[i].line);
+    }
+  }
+}
+
+TEST(ImuCsvReader, SameErrorsAsTheTableAndTheTsPassNeverHidesOne) {
+  const std::string h = "ax_mps2,t_s,ay_mps2,az_mps2\n";
+  const std::string good = "1,0.01,2,3\n";
+  std::string many;
+  for (int i = 0; i < 20; ++i) many += good;
+  const std::string bodies[] = {"1,x,2,3\n", "1,nan,2,3\n", "1,,2,3\n", "1\n", "\n", "1,0.5,2\n",
+                                "1,0.5,2,3,4\n", "1,0.5,z,3\n", "\"1\",0.5,2,3\n", "1,0.5 ,2,3\n",
+                                "1,0.5,2,3\r\n", "1,0.5,2,3"};
+  for (const std::string& body : bodies) {
+    const std::string text = h + many + body + good;
+    SCOPED_TRACE(body);
+    std::string table_error;
+    try {
+      (void)read_imu_csv(text, "in.csv");
+    } catch (const CsvError& e) {
+      table_error = e.what();
+    }
+    ImuCsvReader reader(text, "in.csv");
+    const auto t_s = reader.t_s_column();
+    std::string block_error;
+    std::vector<imu::ImuSample> part;
+    try {
+      while (reader.read(part, 3)) {}
+    } catch (const CsvError& e) {
+      block_error = e.what();
+    }
+    EXPECT_EQ(block_error, table_error);
+    if (!t_s) {
+      EXPECT_FALSE(table_error.empty()) << "the t_s pass rejected a row the reader accepts";
+    } else if (table_error.empty()) {
+      EXPECT_EQ(t_s->size(), 22u);
     }
   }
 }

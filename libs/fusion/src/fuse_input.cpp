@@ -15,6 +15,8 @@
 #include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/parse/imu_csv.hpp>
+#include <bbx/platform/ordered_writer.hpp>
+#include <bbx/platform/prefetcher.hpp>
 #include <bbx/version.hpp>
 
 namespace bbx::fusion {
@@ -42,23 +44,18 @@ bool has_bbx_provenance(const io::Input& in, bool is_dump) {
   return header.starts_with("index,t_s,ax_mps2,") && header.ends_with(",flags,sram_address,line");
 }
 
+void throw_if_too_few(const io::Input& input, std::size_t samples) {
+  if (samples < 2)
+    throw Failure(ExitCode::invalid, fmt::format("{}: {} samples, need at least 2", input.name, samples));
+}
+
 struct Samples {
   std::vector<imu::ImuSample> samples;
   std::optional<parse::ParseResult> dump;
   ojson meta;
 };
 
-// The one imu.csv reader (bbx/parse/imu_csv.hpp); a CsvError becomes an invalid-input Failure
-// naming the file, line and column. Each sample's `line` becomes its line in this CSV (the
-// line the fusion messages name), `index` its row number when the CSV has no index column.
-std::vector<imu::ImuSample> read_csv_samples(const io::Input& input, bool marg) {
-  parse::ImuCsvTable table;
-  try {
-    table = parse::read_imu_csv(input.bytes, input.name);
-  } catch (const parse::CsvError& e) {
-    throw Failure(ExitCode::invalid, e.what());
-  }
-  const auto& has = table.has;
+void check_columns(const io::Input& input, const parse::ImuCsvColumns& has, bool marg) {
   const auto need = [&](bool present, std::string_view columns) {
     if (!present) throw Failure(ExitCode::invalid, fmt::format("{}:1:0: the CSV has no {} column(s)", input.name, columns));
   };
@@ -66,15 +63,83 @@ std::vector<imu::ImuSample> read_csv_samples(const io::Input& input, bool marg) 
   need(has.accel_si, "ax_mps2,ay_mps2,az_mps2");
   need(has.gyro_si, "gx_rads,gy_rads,gz_rads");
   if (marg) need(has.mag_si, "mx_uT,my_uT,mz_uT (or give --imu)");
-  for (std::size_t i = 0; i < table.samples.size(); ++i) {
-    table.samples[i].line = parse::ImuCsvTable::csv_line(i);
-    if (!has.index) table.samples[i].index = static_cast<std::uint32_t>(i);
+}
+
+// Each sample's `line` becomes its line in this CSV (the line the fusion messages name), `index`
+// its row number when the CSV has no index column.
+void number_rows(std::span<imu::ImuSample> rows, std::size_t first_row, const parse::ImuCsvColumns& has) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].line = parse::ImuCsvTable::csv_line(first_row + i);
+    if (!has.index) rows[i].index = static_cast<std::uint32_t>(first_row + i);
   }
+}
+
+// The one imu.csv reader (bbx/parse/imu_csv.hpp); a CsvError becomes an invalid-input Failure
+// naming the file, line and column.
+std::vector<imu::ImuSample> read_csv_samples(const io::Input& input, bool marg) {
+  parse::ImuCsvTable table;
+  try {
+    table = parse::read_imu_csv(input.bytes, input.name);
+  } catch (const parse::CsvError& e) {
+    throw Failure(ExitCode::invalid, e.what());
+  }
+  check_columns(input, table.has, marg);
+  number_rows(table.samples, 0, table.has);
   return std::move(table.samples);
+}
+
+// An imu.csv fused as it is read (not held whole): the rows parsed and calibrated a block at a
+// time on a worker thread (platform::Prefetcher), ahead of the filter and, at the start, beside
+// the pass over the t_s column (the sample period is the median of every step). The same
+// samples in the same order as read_csv_samples, the same errors.
+struct CsvStream {
+  FusionResult fused;
+  SamplePeriodEstimate steps;
+  std::size_t samples = 0;
+};
+
+constexpr std::size_t stream_block_rows = 4096;  // ~0.5 MB of samples: stays in cache
+constexpr std::size_t stream_blocks_ahead = 32;  // 16 MB: the worker parses on during the t_s pass
+
+CsvStream fuse_csv_stream(const io::Input& input, parse::ImuCsvReader& reader,
+                          const std::optional<calib::ImuModel>& model, FuseParams params,
+                          std::ostream& out) {
+  std::size_t row = 0;
+  const parse::ImuCsvColumns has = reader.has();
+  platform::Prefetcher<std::vector<imu::ImuSample>> blocks(
+      [&](std::vector<imu::ImuSample>& block) {
+        if (!reader.read(block, stream_block_rows)) return false;
+        number_rows(block, row, has);
+        row += block.size();
+        if (model)
+          for (auto& s : block) s = model->apply(s);
+        return true;
+      },
+      std::min(1u, platform::OrderedWriter::default_workers()), stream_blocks_ahead);
+  CsvStream stream;
+  const auto t_s = reader.t_s_column();
+  if (!t_s) {  // a bad t_s cell: the rows before it are read, then read() names it
+    while (blocks.next() != nullptr) {}
+    throw std::logic_error("the t_s pass rejected a row that the reader accepts");
+  }
+  stream.samples = t_s->size();
+  throw_if_too_few(input, stream.samples);
+  stream.steps = estimate_sample_period(*t_s);
+  if (!params.sample_period_s) params.sample_period_s = stream.steps.sample_period_s;
+  OrientationCsvWriter writer(out);
+  stream.fused = fuse_blocks(
+      [&blocks]() -> std::span<const imu::ImuSample> {
+        const auto* block = blocks.next();
+        return block ? std::span<const imu::ImuSample>(*block) : std::span<const imu::ImuSample>{};
+      },
+      params, [&writer](const OrientationSample& s) { writer.write(s); });
+  writer.finish();
+  return stream;
 }
 
 Samples read_samples(const io::Input& input, bool is_dump, bool marg, std::vector<std::string>& warnings) {
   Samples s;
+  s.meta = {{"format", "imu.csv"}};
   if (is_dump) {
     parse::ParseOptions popt;
     popt.source_name = input.name;
@@ -90,10 +155,8 @@ Samples read_samples(const io::Input& input, bool is_dump, bool marg, std::vecto
               {"parse_warnings", d.warning_count()}, {"missing_samples", d.imu.missing_samples}};
   } else {
     s.samples = read_csv_samples(input, marg);
-    s.meta = {{"format", "imu.csv"}};
   }
-  if (s.samples.size() < 2)
-    throw Failure(ExitCode::invalid, fmt::format("{}: {} samples, need at least 2", input.name, s.samples.size()));
+  throw_if_too_few(input, s.samples.size());
   return s;
 }
 
@@ -147,7 +210,21 @@ FuseInputResult fuse_input(const io::Input& input, const io::Input* calibration_
   if (params.gyro_bias_from_dump && !is_dump)
     throw Failure(ExitCode::usage, "--gyro-bias-from-dump needs a dump as input");
 
-  Samples in = read_samples(input, is_dump, marg, warnings);
+  // An imu.csv is streamed unless every filter runs (--compare holds the log); a dump is parsed
+  // whole anyway.
+  std::optional<parse::ImuCsvReader> csv;
+  Samples in;
+  if (!is_dump && !params.compare) {
+    try {
+      csv.emplace(input.bytes, input.name);
+    } catch (const parse::CsvError& e) {
+      throw Failure(ExitCode::invalid, e.what());
+    }
+    check_columns(input, csv->has(), marg);
+    in.meta = {{"format", "imu.csv"}};
+  } else {
+    in = read_samples(input, is_dump, marg, warnings);
+  }
   if (!fp.sample_period_s && in.dump && in.dump->imu.sample_period_s)
     fp.sample_period_s = in.dump->imu.sample_period_s;  // the period the dump declares
 
@@ -191,11 +268,12 @@ FuseInputResult fuse_input(const io::Input& input, const io::Input* calibration_
                          {"matrix", matrix_json(cal.accel.matrix)}};
   calib_meta["mag"] = {{"calibrated", cal.mag.calibrated}, {"hard_iron_uT", vector_json(cal.mag.hard_iron_uT)},
                        {"soft_iron", matrix_json(cal.mag.soft_iron)}};
-  if (calibrate) {
-    const calib::ImuModel model(cal);
-    for (auto& s : in.samples) s = model.apply(s);  // in place: a long log is not held twice
-  }
+  std::optional<calib::ImuModel> model;
+  if (calibrate) model.emplace(cal);
+  if (model)
+    for (auto& s : in.samples) s = model->apply(s);  // in place: a long log is not held twice
 
+  std::optional<CsvStream> streamed;
   const FusionResult fused = [&] {
     try {
       if (params.compare) {
@@ -205,15 +283,25 @@ FuseInputResult fuse_input(const io::Input& input, const io::Input* calibration_
           if (c.filters[i] == fp.filter) return std::move(c.runs[i]);
         throw std::logic_error("the selected filter is not among the compared ones");
       }
+      if (csv) {
+        streamed = fuse_csv_stream(input, *csv, model, fp, out);
+        return std::move(streamed->fused);
+      }
       OrientationCsvWriter writer(out);
       FusionResult r = fuse(in.samples, fp, [&writer](const OrientationSample& s) { writer.write(s); });
       writer.finish();
       return r;
+    } catch (const Failure&) {
+      throw;
+    } catch (const parse::CsvError& e) {  // a streamed row: as read_csv_samples reports it
+      throw Failure(ExitCode::invalid, e.what());
     } catch (const std::exception& e) {
       throw Failure(ExitCode::invalid, input.name + ": " + e.what());
     }
   }();
-  const SamplePeriodEstimate steps = fused.period_estimate ? *fused.period_estimate : [&] {
+  const std::size_t sample_count = streamed ? streamed->samples : in.samples.size();
+  const SamplePeriodEstimate steps = streamed   ? streamed->steps
+                                     : fused.period_estimate ? *fused.period_estimate : [&] {
     std::vector<double> t_s(in.samples.size());
     for (std::size_t k = 0; k < t_s.size(); ++k) t_s[k] = in.samples[k].t_s;
     return estimate_sample_period(t_s);
@@ -234,7 +322,7 @@ FuseInputResult fuse_input(const io::Input& input, const io::Input* calibration_
   meta["git_hash"] = bbx::git_hash;
   in.meta["path"] = input.name;
   in.meta["sha256"] = input.sha256;
-  in.meta["samples"] = in.samples.size();
+  in.meta["samples"] = sample_count;
   meta["input"] = in.meta;
   ojson p;
   p["mode"] = marg ? "marg" : "imu";
@@ -271,7 +359,7 @@ FuseInputResult fuse_input(const io::Input& input, const io::Input* calibration_
                                    "magnetic north, y west, z up); docs/conventions.md"},
                     {"euler", "quatern2euler(quaternConj(q)) in degrees: nwu_from_f = Rz(yaw) Ry(pitch) Rx(roll)"}};
   meta["warnings"] = warnings;
-  result.samples = in.samples.size();
+  result.samples = sample_count;
   return result;
 }
 

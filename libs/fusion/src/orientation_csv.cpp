@@ -12,6 +12,9 @@ namespace bbx::fusion {
 namespace {
 
 constexpr std::size_t chunk_lines = 8192;  // about 0.9 MiB of text
+// A line: index (10 digits), t_s, 4 quaternion components, 3 angles, separators; more only for
+// absurd t_s values (the buffer then grows).
+constexpr std::size_t max_line_chars = 160;
 
 void append_line(fmt::memory_buffer& buf, const OrientationSample& s) {
   const auto& q = s.nwu_from_f;
@@ -57,6 +60,7 @@ void OrientationCsvWriter::submit_pending() {
   if (pending_.empty()) return;
   writer_.submit([lines = std::move(pending_)](std::string& text) {
     fmt::memory_buffer buf;
+    buf.reserve(lines.size() * max_line_chars);  // no regrowth copies
     for (const auto& s : lines) append_line(buf, s);
     text.assign(buf.data(), buf.size());
   });

@@ -8,6 +8,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <optional>
 
 #include <fmt/format.h>
@@ -28,28 +30,68 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-class Reader {
- public:
-  Reader(std::string_view bytes, std::string_view source) : in_(bytes), source_(source) {}
+}  // namespace
 
-  ImuCsvTable run() {
+// The reader's state: the header's column map, the position of the next row.
+class ImuCsvReader::Impl {
+ public:
+  Impl(std::string_view bytes, std::string_view source) : in_(bytes), source_(source) {
     if (in_.starts_with("\xEF\xBB\xBF")) {
       fail(1, 1, "UTF-8 byte order mark before the header: imu.csv is plain ASCII without BOM");
     }
-    std::size_t no = 0;
     std::string_view line;
-    if (!next(line, no) || line.empty()) fail(1, 0, "no header line (empty first line or input)");
+    if (!next(line, no_) || line.empty()) fail(1, 0, "no header line (empty first line or input)");
     header(line);
-    ImuCsvTable t;
-    t.has = has_;
-    // One allocation (every later line is a row), huge pages hinted: no regrowth copies.
+    body_ = pos_;
+  }
+
+  [[nodiscard]] const ImuCsvColumns& has() const { return has_; }
+
+  // Every later line is a row: an upper bound of the rows left, for one allocation.
+  [[nodiscard]] std::size_t rows_bound() const {
     // pos_ is past the end when the header was the last line without a terminator.
     const std::string_view body = pos_ < in_.size() ? in_.substr(pos_) : std::string_view{};
-    const auto rows = static_cast<std::size_t>(std::count(body.begin(), body.end(), '\n')) + 1;
-    t.samples.reserve(rows);
-    platform::advise_huge_pages(t.samples.data(), t.samples.capacity() * sizeof(imu::ImuSample));
-    while (next(line, no)) row(line, no, t.samples.emplace_back());
-    return t;
+    return static_cast<std::size_t>(std::count(body.begin(), body.end(), '\n')) + 1;
+  }
+
+  bool read(std::vector<imu::ImuSample>& rows, std::size_t max_rows) {
+    std::string_view line;
+    std::size_t n = 0;
+    while (n < max_rows && next(line, no_)) {
+      row(line, no_, rows.emplace_back());
+      ++n;
+    }
+    return n > 0;
+  }
+
+  // The t_s cell of every row, by the same number rule; nullopt at the first row that read()
+  // would reject for its t_s cell or for too few cells (read() names it). Reads only what the
+  // header fixed, so it may run beside read() on another thread.
+  [[nodiscard]] std::optional<std::vector<double>> t_s_column() const {
+    if (!has_.t_s) return std::nullopt;
+    const auto column = static_cast<std::size_t>(where_[c_t_s]);
+    std::vector<double> t_s;
+    t_s.reserve(rows_bound());
+    for (std::size_t at = body_; at < in_.size();) {
+      std::size_t end = in_.find('\n', at);
+      if (end == std::string_view::npos) end = in_.size();
+      std::string_view line = in_.substr(at, end - at);
+      at = end + 1;
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      std::size_t start = 0;
+      for (std::size_t c = 0; c < column && start != std::string_view::npos; ++c) {
+        start = line.find(',', start);
+        if (start != std::string_view::npos) ++start;
+      }
+      if (start == std::string_view::npos) return std::nullopt;
+      const std::string_view cell = line.substr(start, line.find(',', start) - start);
+      double v = 0.0;
+      const auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (cell.empty() || ec != std::errc() || p != cell.data() + cell.size() || !std::isfinite(v))
+        return std::nullopt;
+      t_s.push_back(v);
+    }
+    return t_s;
   }
 
  private:
@@ -69,20 +111,20 @@ class Reader {
     return true;
   }
 
+  // One pass over the line: the cells between commas, then one search for a quote.
   void split(std::string_view line, std::size_t no) {
     cells_.clear();
     std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', start);
-      cells_.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos
-                                                                          : comma - start));
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-    for (std::size_t i = 0; i < cells_.size(); ++i) {
-      if (cells_[i].find('"') != std::string_view::npos) {
-        fail(no, i + 1, "quoted cell: imu.csv has no quotes");
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (line[i] == ',') {
+        cells_.push_back(line.substr(start, i - start));
+        start = i + 1;
       }
+    }
+    cells_.push_back(line.substr(start));
+    if (const std::size_t quote = line.find('"'); quote != std::string_view::npos) {
+      const auto cell = std::count(line.begin(), line.begin() + static_cast<std::ptrdiff_t>(quote), ',');
+      fail(no, static_cast<std::size_t>(cell) + 1, "quoted cell: imu.csv has no quotes");
     }
   }
 
@@ -228,13 +270,13 @@ class Reader {
   std::string_view in_;
   std::string_view source_;
   std::size_t pos_ = 0;
+  std::size_t no_ = 0;    // lines read
+  std::size_t body_ = 0;  // where the first row starts (const after the header)
   std::size_t ncells_ = 0;
   std::vector<std::string_view> cells_;
   std::array<long, n_cols> where_{};
   ImuCsvColumns has_;
 };
-
-}  // namespace
 
 CsvError::CsvError(const std::string& source, std::size_t line, std::size_t column,
                    std::string message)
@@ -243,8 +285,30 @@ CsvError::CsvError(const std::string& source, std::size_t line, std::size_t colu
       column_(column),
       message_(std::move(message)) {}
 
+ImuCsvReader::ImuCsvReader(std::string_view bytes, std::string_view source)
+    : impl_(std::make_unique<Impl>(bytes, source)) {}
+ImuCsvReader::~ImuCsvReader() = default;
+ImuCsvReader::ImuCsvReader(ImuCsvReader&&) noexcept = default;
+ImuCsvReader& ImuCsvReader::operator=(ImuCsvReader&&) noexcept = default;
+
+const ImuCsvColumns& ImuCsvReader::has() const { return impl_->has(); }
+
+bool ImuCsvReader::read(std::vector<imu::ImuSample>& block, std::size_t max_rows) {
+  block.clear();
+  return impl_->read(block, std::max<std::size_t>(max_rows, 1));
+}
+
+std::optional<std::vector<double>> ImuCsvReader::t_s_column() const { return impl_->t_s_column(); }
+
 ImuCsvTable read_imu_csv(std::string_view bytes, std::string_view source) {
-  return Reader(bytes, source).run();
+  ImuCsvReader reader(bytes, source);
+  ImuCsvTable t;
+  t.has = reader.has();
+  // One allocation (every later line is a row), huge pages hinted: no regrowth copies.
+  t.samples.reserve(reader.impl_->rows_bound());
+  platform::advise_huge_pages(t.samples.data(), t.samples.capacity() * sizeof(imu::ImuSample));
+  (void)reader.impl_->read(t.samples, std::numeric_limits<std::size_t>::max());
+  return t;
 }
 
 }  // namespace bbx::parse

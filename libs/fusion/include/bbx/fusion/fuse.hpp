@@ -102,4 +102,17 @@ using OrientationSink = std::function<void(const OrientationSample&)>;
 [[nodiscard]] FusionResult fuse(std::span<const imu::ImuSample> samples,
                                 const FuseParams& params, const OrientationSink& sink);
 
+/// A log handed over a block at a time, in order: each call returns the next samples (as for
+/// fuse(): calibrated), an empty span at the end. A block stays valid until the next call.
+using SampleBlocks = std::function<std::span<const imu::ImuSample>()>;
+
+/// Block form of the streaming fuse(): the same numbers, outputs and errors as fuse() over the
+/// blocks' concatenation, without the log held whole (bbx_offline excepted: its forward-backward
+/// pass gathers the log). The period cannot be estimated from a stream: params.sample_period_s
+/// is required (std::invalid_argument otherwise; estimate it from the t_s column). A block is
+/// checked for impossible samples before any of it updates the filter, so an error can come
+/// after outputs of earlier blocks were handed to `sink`.
+[[nodiscard]] FusionResult fuse_blocks(const SampleBlocks& blocks, const FuseParams& params,
+                                       const OrientationSink& sink);
+
 }  // namespace bbx::fusion

@@ -5,6 +5,8 @@
 // SHA-256, versions) is in parse-report.json, not in the CSV.
 #include <array>
 #include <cstddef>
+#include <memory>
+#include <optional>
 #include <ostream>
 #include <span>
 #include <stdexcept>
@@ -70,6 +72,31 @@ struct ImuCsvTable {
 /// index/flags/address/line that are not unsigned integers, an empty line, no data header.
 /// `source` names the input in messages.
 [[nodiscard]] ImuCsvTable read_imu_csv(std::string_view bytes, std::string_view source = "-");
+
+/// imu.csv read a block of rows at a time, by the rules of read_imu_csv (which is built on it),
+/// so a long table need not be held whole. `bytes` must outlive the reader.
+class ImuCsvReader {
+ public:
+  /// Reads and checks the header: CsvError as read_imu_csv.
+  explicit ImuCsvReader(std::string_view bytes, std::string_view source = "-");
+  ~ImuCsvReader();
+  ImuCsvReader(ImuCsvReader&&) noexcept;
+  ImuCsvReader& operator=(ImuCsvReader&&) noexcept;
+
+  [[nodiscard]] const ImuCsvColumns& has() const;
+  /// Replaces `block`'s contents (its capacity is kept) with the next rows, at most `max_rows`
+  /// (at least 1); false when no row is left. CsvError at the first malformed row.
+  bool read(std::vector<imu::ImuSample>& block, std::size_t max_rows);
+  /// The t_s of every row, without reading their other cells (the same number rule); nullopt
+  /// when the table has no t_s column or a row's t_s cell would be rejected (or is missing):
+  /// read() then names the problem. Safe to call while another thread calls read().
+  [[nodiscard]] std::optional<std::vector<double>> t_s_column() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+  friend ImuCsvTable read_imu_csv(std::string_view bytes, std::string_view source);
+};
 
 /// Writes the given columns of `samples` (header first). Numbers: t_s with 6 decimals, SI values
 /// with 9 significant digits (fmt `{:.6f}` / `{:.9g}`, exactly), integers in decimal.
