@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 
 #include <exception>
+#include <filesystem>
 #include <fstream>
 
 int main(int argc, char** argv) {
@@ -81,29 +82,28 @@ int main(int argc, char** argv) {
 
   try {
     const bbx::rig::RigRun r = bbx::rig::run_rig(p);
-    std::ofstream out(output_path, std::ios::binary);
-    out << r.uart0;
-    if (!out) throw std::runtime_error("cannot write " + output_path);
-    const auto write_csv = [](const std::string& path, const auto& writer) {
+    // Each output appears complete or not at all: written beside, then renamed over.
+    const auto write_output = [](const std::string& path, const auto& writer) {
       if (path.empty()) return;
-      std::ofstream f(path);
-      writer(f);
-      if (!f) throw std::runtime_error("cannot write " + path);
+      const std::string partial = path + ".partial";
+      {
+        std::ofstream f(partial, std::ios::binary);
+        writer(f);
+        if (!f.flush()) throw std::runtime_error("cannot write " + partial);
+      }
+      std::filesystem::rename(partial, path);
     };
-    write_csv(mpu_log_path, [&](std::ostream& f) { bbx::rig::write_mpu_log_csv(f, r.mpu_log); });
-    write_csv(mag_log_path, [&](std::ostream& f) { bbx::rig::write_mag_log_csv(f, r.mag_log); });
-    write_csv(bt_out_path, [&](std::ostream& f) { f << r.uart2; });
-    write_csv(lcd_path, [&](std::ostream& f) { bbx::rig::write_lcd_frames(f, r.lcd_frames); });
-    write_csv(led_path, [&](std::ostream& f) { bbx::rig::write_led_log_csv(f, r.led_log); });
-    write_csv(duty_path, [&](std::ostream& f) {
+    write_output(output_path, [&](std::ostream& f) { f << r.uart0; });
+    write_output(mpu_log_path, [&](std::ostream& f) { bbx::rig::write_mpu_log_csv(f, r.mpu_log); });
+    write_output(mag_log_path, [&](std::ostream& f) { bbx::rig::write_mag_log_csv(f, r.mag_log); });
+    write_output(bt_out_path, [&](std::ostream& f) { f << r.uart2; });
+    write_output(lcd_path, [&](std::ostream& f) { bbx::rig::write_lcd_frames(f, r.lcd_frames); });
+    write_output(led_path, [&](std::ostream& f) { bbx::rig::write_led_log_csv(f, r.led_log); });
+    write_output(duty_path, [&](std::ostream& f) {
       f << "period,awake_fraction\n";
       for (std::size_t i = 0; i < r.run.duty.periods.size(); ++i) f << i << ',' << r.run.duty.periods[i] << '\n';
     });
-    if (!report_path.empty()) {
-      std::ofstream rep(report_path);
-      rep << bbx::rig::rig_report_json(p, r);
-      if (!rep) throw std::runtime_error("cannot write " + report_path);
-    }
+    write_output(report_path, [&](std::ostream& f) { f << bbx::rig::rig_report_json(p, r); });
     const auto& d = r.run.duty;
     fmt::print(stderr,
                "bbx-rig: stop={} simulated={:.3f} s wall={:.2f} s cpu={:.2f} s; duty window "

@@ -4,6 +4,7 @@
 // expected screens are the layouts documented in firmware/README.md "LCD"; the LCD text is what
 // the rig's HD44780 model decoded from the firmware's pin writes (with zero timing violations).
 #include <bbx/parse/dump.hpp>
+#include <bbx/rig/cli_specs.hpp>
 #include <bbx/rig/rig_run.hpp>
 
 #include <gtest/gtest.h>
@@ -245,6 +246,25 @@ TEST(TestModes, LedsLcdBluetoothEchoAndAtPassThrough) {
   EXPECT_NE(r.uart2.find("AT\r\n"), std::string::npos);
   EXPECT_NE(r.uart0.find("OK\r\n"), std::string::npos);
   EXPECT_EQ(r.counters.uart_baud_mismatch_bytes, 0u);
+}
+
+TEST(CliSpecs, TimedTextAndKeyPresses) {
+  const auto a = parse_timed_text("2.5:o1\\nAT\\r\\n");
+  ASSERT_TRUE(a.has_value());
+  EXPECT_DOUBLE_EQ(a->t_s, 2.5);
+  EXPECT_EQ(a->text, "o1\nAT\r\n");
+  EXPECT_FALSE(parse_timed_text("no colon").has_value());
+  EXPECT_FALSE(parse_timed_text("-1:x").has_value());
+  EXPECT_FALSE(parse_timed_text("1s:x").has_value());
+  const auto k = parse_key_press("11:down:0.25");
+  ASSERT_TRUE(k.has_value());
+  EXPECT_DOUBLE_EQ(k->t_s, 11.0);
+  EXPECT_EQ(k->button, Button::down);
+  EXPECT_DOUBLE_EQ(k->hold_s, 0.25);
+  EXPECT_DOUBLE_EQ(parse_key_press("3:centre")->hold_s, 0.1);
+  EXPECT_FALSE(parse_key_press("3:none").has_value());
+  EXPECT_FALSE(parse_key_press("3:sideways").has_value());
+  EXPECT_FALSE(parse_key_press("3:up:0").has_value());
 }
 
 }  // namespace
