@@ -141,9 +141,14 @@ bool parse_line(Event* e) {
 
 }  // namespace
 
+void bluetooth_begin(uint32_t baud) {
+  Serial2.begin(baud);
+  PORTH |= _BV(PH0);  // RX2 pulled up: no module fitted must read as an idle line, not noise
+}
+
 void begin() {
   Serial.begin(kUsbBaud);
-  Serial2.begin(kBluetoothBaud);
+  bluetooth_begin(kBluetoothBaud);
   g_len = 0;
 }
 

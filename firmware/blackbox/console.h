@@ -56,6 +56,7 @@ struct Event {
 };
 
 void begin();
+void bluetooth_begin(uint32_t baud);  // (re)starts UART2 at baud, RX2 pulled up
 // Active output port: 0 (UART0) or 2 (UART2). set_port is for modes that talk to one side only.
 uint8_t port();
 void set_port(uint8_t p);

@@ -160,7 +160,7 @@ void test_bt_at() {
   ui::lines(F("t14 BT - Cmds AT"), F("UART0 <-> UART2"), F("38400 Bd"), F("botao: termina"));
   console::flush();
   Serial2.end();
-  Serial2.begin(console::kBluetoothAtBaud);
+  console::bluetooth_begin(console::kBluetoothAtBaud);
   uint8_t xs = 0;
   while (true) {
     wdt_reset();
@@ -179,7 +179,7 @@ void test_bt_at() {
   }
   Serial2.flush();
   Serial2.end();
-  Serial2.begin(console::kBluetoothBaud);
+  console::bluetooth_begin(console::kBluetoothBaud);
   console::keypad_sync();
   out.println();
   console::info(F("t14 end: UART2 back to 9600 Bd"));
