@@ -1,8 +1,8 @@
 #pragma once
 // One filter run over a whole recording of aligned samples (frame F), one quaternion
-// nwu_from_f per input sample. fuse() (fuse.hpp) dispatches here for every filter but the
-// seed's Madgwick (which keeps its own streaming loop, bit-exact with MATLAB); the BROAD
-// benchmark (bench/broad) calls these directly.
+// nwu_from_f per input sample. fuse() (fuse.hpp) streams the online filters itself and calls
+// run_bbx_offline here; the BROAD benchmark (bench/broad) and the filter tests call these on
+// recordings that are already vectors in frame F.
 #include <optional>
 #include <span>
 #include <vector>
