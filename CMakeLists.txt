@@ -42,6 +42,7 @@ add_subdirectory(libs/fusion)
 add_subdirectory(libs/vehicle)
 add_subdirectory(libs/event)
 add_subdirectory(libs/nav)
+add_subdirectory(libs/report)
 
 add_subdirectory(apps)
 

@@ -5,11 +5,12 @@
 #   1. bbx-parse  the city-drive frontal-crash dump        -> out/parse/
 #   2. bbx-calib  factory calibration from the factory dump -> out/calib.json
 #   3. bbx-fuse   MARG orientation of the crash dump        -> out/orientation.csv (+ .json)
+#   4. bbx-report the forensic report of the crash dump       -> out/report/report.html (+ .pdf)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build/release -j "$(nproc)" --target bbx-parse bbx-calib bbx-fuse
+cmake --build build/release -j "$(nproc)" --target bbx-parse bbx-calib bbx-fuse bbx-report
 bin=build/release/apps
 crash=testdata/rig/city_drive_frontal_crash/dump.txt
 factory=testdata/rig/factory_calibration/dump.txt
@@ -22,3 +23,8 @@ echo "== 3. bbx-fuse --marg $crash"
 "$bin/bbx-fuse/bbx-fuse" "$crash" --marg --init identity --calib out/calib.json -o out/orientation.csv
 echo "== done: out/parse/ (imu.csv gps.csv poweron.json factory.json health.json events.json parse-report.json)," \
      "out/calib.json, out/orientation.csv, out/orientation.json"
+echo "== 4. bbx-report $crash"
+"$bin/bbx-report/bbx-report" "$crash" --calib out/calib.json --factory "$factory" --case "case=bundled frontal crash" \
+  -o out/report -q
+echo "== report: $(pwd)/out/report/report.html"
+if [ -f out/report/report.pdf ]; then echo "== report (PDF): $(pwd)/out/report/report.pdf"; fi
