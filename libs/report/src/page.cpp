@@ -22,6 +22,8 @@ table { border-collapse: collapse; margin: 0.4em 0 0.8em; font-size: 8.5pt; }
 th, td { border: 0.5pt solid #555; padding: 1.5pt 4pt; text-align: left; vertical-align: top; }
 thead th { background: #e8e8e8; } caption { text-align: left; font-weight: bold; padding: 2pt 0; }
 table.kv td { overflow-wrap: anywhere; }
+table.num td, table.num th { white-space: nowrap; } table.num th { white-space: normal; }
+table.num.wide { font-size: 7.5pt; }
 table.kv th { width: 13em; background: #f2f2f2; font-weight: normal; }
 code.hash { font-size: 8pt; word-break: break-all; }
 .flag { font-style: italic; } .fail { font-weight: bold; text-decoration: underline; } .pass { font-weight: normal; }

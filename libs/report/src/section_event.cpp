@@ -82,7 +82,7 @@ std::string summary(const Evidence& e, const event::EventResult& ev) {
 
 std::string delta_v_table(const event::EventResult& ev) {
   Table t{fmt::format("event-{}-dv", ev.number), "Delta-V every 10 ms from time zero (km/h, body frame, signed)",
-          "delta_v.csv", {{"data-event", std::to_string(ev.number)}},
+          "delta_v.csv", {{"class", "num"}, {"data-event", std::to_string(ev.number)}},
           {"t (ms)", "long", "lat", "resultant"}, {"t_ms", "dv_long_kmh", "dv_lat_kmh", "dv_resultant_kmh"}, {}};
   if (ev.clip.clipped) {
     for (const char* h : {"|long| lower", "|long| upper", "|lat| lower", "|lat| upper", "|res.| lower", "|res.| upper"})

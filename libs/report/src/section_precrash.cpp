@@ -28,7 +28,7 @@ namespace {
 std::string table(const Evidence& e, const event::EventResult& ev) {
   Table t{fmt::format("event-{}-precrash", ev.number),
           "Pre-crash, -5..0 s at 2 Hz (Part 563; each value the mean over the step ending at the row time)",
-          "precrash.csv", {{"data-event", std::to_string(ev.number)}, {"data-table", "2hz_5s"}},
+          "precrash.csv", {{"class", "num wide"}, {"data-event", std::to_string(ev.number)}, {"data-table", "2hz_5s"}},
           {"t (s)", "speed (km/h)", "a long (m/s^2)", "a lat (m/s^2)", "yaw rate (deg/s)", "heading (deg, true)",
            "roll (deg)", "pitch (deg)", "nav t_s (s)", "nav speed (km/h)", "nav speed 1-sigma", "nav heading (deg)",
            "nav roll (deg)", "nav pitch (deg)"},
