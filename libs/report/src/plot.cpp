@@ -20,6 +20,7 @@ double rounded(double v, int decimals) {
 
 json axis_encoding(const std::string& field, const Axis& a) {
   json e{{"field", field}, {"type", "quantitative"}, {"title", a.title}};
+  if (a.integer_ticks) e["axis"] = {{"tickMinStep", 1}, {"format", "d"}};
   json scale{{"zero", a.zero}};
   if (a.domain) scale["domain"] = json::array({a.domain->first, a.domain->second});
   e["scale"] = scale;
@@ -44,7 +45,7 @@ const json series_shapes = json::array({"circle", "triangle-up", "square", "diam
 
 }  // namespace
 
-Layer line_layer(const std::vector<Point>& points, int decimals) {
+Layer line_layer(const std::vector<Point>& points, int decimals, bool path) {
   Layer l;
   std::set<std::string> series;
   l.mark = "line";
@@ -54,7 +55,23 @@ Layer line_layer(const std::vector<Point>& points, int decimals) {
                            {"scale", {{"range", series_colours}}}}},
                 {"strokeDash", {{"field", "s"}, {"type", "nominal"}, {"title", nullptr},
                                 {"scale", {{"range", series_dashes}}}}}};
+  if (path) {
+    for (std::size_t i = 0; i < l.values.size(); ++i) l.values[i]["i"] = i;
+    l.encoding["order"] = {{"field", "i"}, {"type", "quantitative"}};
+  }
   l.expected_marks = static_cast<int>(series.size());
+  return l;
+}
+
+Layer circle_layer(double cx, double cy, double radius, const std::string& label) {
+  std::vector<Point> pts;
+  constexpr int n = 120;
+  for (int i = 0; i <= n; ++i) {
+    const double a = 2.0 * 3.14159265358979323846 * i / n;
+    pts.push_back({cx + radius * std::cos(a), cy + radius * std::sin(a), label});
+  }
+  Layer l = line_layer(pts, 3, true);
+  l.mark_props["strokeWidth"] = 1.0;
   return l;
 }
 

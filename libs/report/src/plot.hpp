@@ -30,6 +30,7 @@ struct Axis {
   std::string title;  ///< with the unit, e.g. "time from time zero (s)"
   std::optional<std::pair<double, double>> domain;
   bool zero = false;
+  bool integer_ticks = false;  ///< ticks at whole numbers only (categories numbered 1..n)
 };
 
 struct Plot {
@@ -42,8 +43,11 @@ struct Plot {
   int width = 620, height = 220;
 };
 
-/// Lines, one per distinct series (dash pattern by series).
-[[nodiscard]] Layer line_layer(const std::vector<Point>& points, int decimals = 4);
+/// Lines, one per distinct series (dash pattern by series). Vega-Lite joins a line's points in
+/// x order; `path` joins them in the given order instead (a track, a circle).
+[[nodiscard]] Layer line_layer(const std::vector<Point>& points, int decimals = 4, bool path = false);
+/// A circle of `radius` about (cx, cy) as a path line (series `label`).
+[[nodiscard]] Layer circle_layer(double cx, double cy, double radius, const std::string& label);
 /// Points, shape by series.
 [[nodiscard]] Layer point_layer(const std::vector<Point>& points, int decimals = 4, double size = 20.0);
 /// A shaded band between lo and hi over x (one area).

@@ -2,6 +2,7 @@
 // calibration, projected on the three planes of the AK8963 frame (a calibrated cloud is a sphere
 // about the origin: circles of the local field's radius), and the factory record's six
 // accelerometer poses before and after (each pose reads +-g on its vertical axis).
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -35,16 +36,24 @@ std::string mag_pictures(const Evidence& e, const ReportParams& params, Figures&
     Plot p;
     p.id = fmt::format("plot-mag-{}{}", names[a], names[b]);
     p.title = fmt::format("Magnetometer, {}-{} plane", names[a], names[b]);
-    p.x = {fmt::format("m{} (uT, AK8963 frame)", names[a]), std::nullopt, true};
-    p.y = {fmt::format("m{} (uT)", names[b]), std::nullopt, true};
     p.width = 300;
     p.height = 300;
+    const double radius = e.calib.mag.field_uT.value_or(0.0);
+    // Equal scales: one span for both axes, about the middle of the points and the circle.
+    double lo_a = -radius, hi_a = radius, lo_b = -radius, hi_b = radius;
+    for (const auto& q : pts) lo_a = std::min(lo_a, q.x), hi_a = std::max(hi_a, q.x), lo_b = std::min(lo_b, q.y), hi_b = std::max(hi_b, q.y);
+    const double half = std::max(hi_a - lo_a, hi_b - lo_b) * 0.55, ca = (lo_a + hi_a) / 2, cb = (lo_b + hi_b) / 2;
+    p.x = {fmt::format("m{} (uT, AK8963 frame)", names[a]), std::pair{ca - half, ca + half}, false};
+    p.y = {fmt::format("m{} (uT)", names[b]), std::pair{cb - half, cb + half}, false};
     p.layers.push_back(point_layer(pts, 2, 10.0));
-    out += figures.add(p, fmt::format("Every {}th usable sample of this dump (overflowed or not-ready samples left "
-                                      "out). After calibration the cloud is centred on 0 with radius {} uT.",
+    if (radius > 0.0) p.layers.push_back(circle_layer(0.0, 0.0, radius, fmt::format("field {:.1f} uT", radius)));
+    out += figures.add(p, fmt::format("Every {}th usable sample of this dump (overflowed or not-ready samples left out). "
+                                      "Calibrated samples of an ideal sensor lie on the sphere of the local field's "
+                                      "radius about 0 (circle: {}); a drive on level ground covers only part of it. "
+                                      "Equal scale on both axes.",
                                       params.plot_decimation,
-                                      e.calib.mag.field_uT ? fmt::format("{:.1f}", *e.calib.mag.field_uT)
-                                                           : std::string("(field not recorded)")));
+                                      radius > 0.0 ? fmt::format("{:.1f} uT, the calibration's field", radius)
+                                                   : std::string("not drawn, the calibration records no field")));
   }
   return out;
 }
@@ -69,7 +78,7 @@ std::string accel_poses(const Evidence& e, Figures& figures) {
   Plot p;
   p.id = "plot-accel-poses";
   p.title = "Accelerometer: the six factory poses";
-  p.x = {"pose (1 x up, 2 x down, 3 y up, 4 y down, 5 z up, 6 z down)", std::pair{0.5, 6.5}, false};
+  p.x = {"pose (1 x up, 2 x down, 3 y up, 4 y down, 5 z up, 6 z down)", std::pair{0.5, 6.5}, false, true};
   p.y = {"vertical-axis reading minus +-g (mg)", std::nullopt, true};
   p.height = 200;
   p.layers.push_back(rule_layer({0.0}, false, "ideal"));

@@ -48,7 +48,7 @@ std::string section_track(const Evidence& e, const ReportParams& params, Figures
   p.x = {"east (m)", std::pair{cx - m_per_px * p.width / 2, cx + m_per_px * p.width / 2}, false};
   p.y = {"north (m)", std::pair{cy - m_per_px * p.height / 2, cy + m_per_px * p.height / 2}, false};
   p.zoom = true;
-  p.layers.push_back(line_layer(track, 2));
+  p.layers.push_back(line_layer(track, 2, true));
   p.layers.push_back(point_layer(fixes, 2, 25.0));
   Layer z = point_layer(zero, 2, 220.0);
   z.mark_props["filled"] = true;
