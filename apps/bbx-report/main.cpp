@@ -88,19 +88,25 @@ int main(int argc, char** argv) {
     for (const auto& w : report.warnings) bbx::app::warning("bbx-report", w);
     outs.write_dir(out_dir, report.files);
     const std::string html = (std::filesystem::path(out_dir) / "report.html").string();
+    const std::string pdf_path = (std::filesystem::path(out_dir) / "report.pdf").string();
+    const auto stale_pdf = [&] {  // never removed: it is not this run's file
+      if (std::filesystem::exists(pdf_path))
+        bbx::app::warning("bbx-report", pdf_path + " is from an earlier run, not of this report.html");
+    };
     if (!quiet) fmt::print("bbx-report: {} event(s); {} files in {}\n", report.events, report.files.size(), out_dir);
     if (no_pdf) {
+      stale_pdf();
       if (!quiet) fmt::print("bbx-report: {} (PDF step skipped: --no-pdf)\n", html);
       return ExitCode::ok;
     }
     const auto printed = bbx::report_app::print_pdf(html, pdf);
     if (!printed.made) {
+      stale_pdf();
       if (printed.browser_found) throw bbx::io::Failure(ExitCode::output, "report.pdf: " + printed.message);
       bbx::app::warning("bbx-report", printed.message);
       if (!quiet) fmt::print("bbx-report: {}\n", html);
       return ExitCode::ok;
     }
-    const std::string pdf_path = (std::filesystem::path(out_dir) / "report.pdf").string();
     outs.write(pdf_path, printed.bytes);
     if (!quiet) fmt::print("bbx-report: {}\nbbx-report: {} ({:.1f} s in the browser)\n", html, pdf_path, printed.seconds);
     return ExitCode::ok;

@@ -5,6 +5,7 @@
 // marks its data implies, and saves a screenshot of the first event section.
 //   node browser_test.cjs NODE_MODULES REPORT.html SCREENSHOT.png EVENTS
 'use strict';
+const fs = require('fs');
 const path = require('path');
 const [nodeModules, reportPath, screenshotPath, eventsArg] = process.argv.slice(2);
 const { chromium } = require(path.join(nodeModules, 'playwright-core'));
@@ -69,6 +70,27 @@ const fail = (m) => failures.push(m);
     }
     if (!p.layers.some((l) => l.count > 0)) fail(`plot ${p.id} has no data`);
   }
+  // Independent counts from the machine outputs beside the report (gps.csv, event.json).
+  const dir = path.dirname(reportPath);
+  const gpsLines = fs.readFileSync(path.join(dir, 'gps.csv'), 'utf8').split('\n').filter((l) => l && !l.startsWith('#'));
+  const head = gpsLines[0].split(',');
+  const gps = gpsLines.slice(1).map((l) => Object.fromEntries(l.split(',').map((v, i) => [head[i], v])));
+  const valid = gps.filter((g) => g.valid_fix === '1' && g.lat_deg !== '' && g.lon_deg !== '');
+  const layer = (id, i) => (result.plots.find((p) => p.id === id) || { layers: [] }).layers[i];
+  const independent = [['plot-track', 1, valid.length]];
+  const ev = JSON.parse(fs.readFileSync(path.join(dir, 'event.json'), 'utf8')).events;
+  for (const e of ev) {
+    const inWindow = valid.filter((g) => g.fix_t_s !== '' && g.speed_kmh !== '' &&
+      Number(g.fix_t_s) - e.time_zero_s >= -20 && Number(g.fix_t_s) - e.time_zero_s <= 5);
+    independent.push([`plot-event-${e.number}-speed`, 2, inWindow.length]);
+    independent.push([`plot-event-${e.number}-dv`, e.clipped ? 1 : 0, 3]);  // long, lat, resultant
+    independent.push([`plot-event-${e.number}-pulse`, e.clipped ? 1 : 0, 2]);  // design range rules
+  }
+  for (const [id, i, n] of independent) {
+    const l = layer(id, i);
+    if (!l || l.rendered !== n) fail(`${id} layer ${i}: ${l ? l.rendered : 'no layer'} marks, the machine outputs give ${n}`);
+  }
+  if (ev.length !== events) fail(`event.json has ${ev.length} events, expected ${events}`);
   if (events > 0) await page.locator('#event-1').screenshot({ path: screenshotPath });
   await browser.close();
   console.log(`${result.sections.length} sections, ${result.plots.length} plots, ${marks} marks; screenshot ${events > 0 ? screenshotPath : 'none'}`);

@@ -1,0 +1,6 @@
+if(TARGET bbx::report)
+  add_executable(bbx_report_bench report_bench.cpp)
+  target_link_libraries(bbx_report_bench PRIVATE bbx::report bbx::io benchmark::benchmark)
+  target_compile_definitions(bbx_report_bench PRIVATE BBX_BENCH_RIG="${CMAKE_CURRENT_SOURCE_DIR}/../../testdata/rig")
+  bbx_target_warnings(bbx_report_bench)
+endif()
