@@ -21,10 +21,10 @@ echo "== 2. bbx-calib factory $factory"
 "$bin/bbx-calib/bbx-calib" factory "$factory" -o out/calib.json
 echo "== 3. bbx-fuse --marg $crash"
 "$bin/bbx-fuse/bbx-fuse" "$crash" --marg --init identity --calib out/calib.json -o out/orientation.csv
-echo "== done: out/parse/ (imu.csv gps.csv poweron.json factory.json health.json events.json parse-report.json)," \
-     "out/calib.json, out/orientation.csv, out/orientation.json"
 echo "== 4. bbx-report $crash"
 "$bin/bbx-report/bbx-report" "$crash" --calib out/calib.json --factory "$factory" --case "case=bundled frontal crash" \
   -o out/report -q
+echo "== done: out/parse/ (imu.csv gps.csv poweron.json factory.json health.json events.json parse-report.json)," \
+     "out/calib.json, out/orientation.csv, out/orientation.json, out/report/"
 echo "== report: $(pwd)/out/report/report.html"
 if [ -f out/report/report.pdf ]; then echo "== report (PDF): $(pwd)/out/report/report.pdf"; fi

@@ -2,6 +2,7 @@
 // results, factory-vs-power-on drift, the device's health counters and the parser's accounting
 // of every line ("nothing lost").
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -109,6 +110,28 @@ std::string accounting(const parse::ParseResult& d) {
   return out;
 }
 
+/// The parser's diagnostics by kind: count, first line, first message (bbx-parse lists them all).
+std::string diagnostics_table(const parse::ParseResult& d) {
+  struct Kind {
+    std::size_t count = 0;
+    const parse::Diagnostic* first = nullptr;
+  };
+  std::map<std::pair<int, std::string_view>, Kind> kinds;  // severity (errors first), kind name
+  for (const auto& diag : d.diagnostics) {
+    Kind& k = kinds[{diag.severity == parse::Severity::error ? 0 : 1, parse::to_string(diag.kind)}];
+    if (!k.first) k.first = &diag;
+    ++k.count;
+  }
+  if (kinds.empty()) return "<p>No parse diagnostic: every line was accepted.</p>\n";
+  Table t{"diagnostics-table", "Parse diagnostics by kind (parse-report.json lists each)", "parse-report.json", {},
+          {"severity", "kind", "count", "first line", "first message"}, {"severity", "kind", "count", "line", "message"}, {}};
+  for (const auto& [key, k] : kinds)
+    t.rows.push_back({{std::string(parse::to_string(k.first->severity)), key.first == 0 ? "fail" : ""},
+                      {esc(key.second), ""}, {std::to_string(k.count), ""},
+                      {k.first->line ? std::to_string(k.first->line) : "whole input", ""}, {esc(k.first->message), ""}});
+  return t.render();
+}
+
 std::string poweron_flags(const parse::NamedRecord& l) {
   const auto yn = [&](const char* name) {
     const auto v = l.yes_no(name);
@@ -130,7 +153,7 @@ std::string section_status(const Evidence& e) {
   out += "<h3>Calibration</h3>\n<p>Source: " + esc(e.calib_source) + ".</p>\n" + gates_table(e.calib);
   out += "<h3>Factory versus power-on drift</h3>\n" + drift_table(e);
   out += "<h3>Health counters</h3>\n" + record_table("health-table", e.dump.health);
-  out += "<h3>Parse diagnostics</h3>\n" + accounting(e.dump);
+  out += "<h3>Parse diagnostics</h3>\n" + accounting(e.dump) + diagnostics_table(e.dump);
   return out + "</section>\n";
 }
 
