@@ -25,7 +25,7 @@ cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBBX_SANITI
       -DBBX_BUILD_BENCH=OFF -DBBX_BUILD_RIG=OFF
 cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE e2e
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE "e2e|browser"  # browser: Chromium time; bbx-report runs sanitized in report.setup/.deterministic
 
 echo "== fuzz every reader for ${BBX_FUZZ_SECONDS:-90} s"
 bash fuzz/run.sh "${BBX_FUZZ_SECONDS:-90}" "$PWD/build/fuzz"
