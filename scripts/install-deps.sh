@@ -9,7 +9,7 @@ packages=(
   clang libclang-rt-14-dev
   gcc-avr avr-libc arduino-core-avr libsimavr-dev libelf-dev
   jq time  # tests/io: robustness and docs-vs-outputs suites
-  chromium poppler-utils nodejs  # bbx-report: PDF step, tests/report browser test, pdftoppm
+  chromium poppler-utils nodejs fonts-dejavu-core  # bbx-report: PDF step, browser test, pdftoppm, the page font
 )
 missing=()
 for p in "${packages[@]}"; do
