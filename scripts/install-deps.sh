@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs every build/test dependency of bbx from Debian 12 packages (the same script CI uses).
-# Nothing else is downloaded: no FetchContent, no vendored code.
+# Installs every build/test dependency of bbx from Debian 12 packages (the same script CI uses),
+# and bbx-report's JavaScript from the npm registry at the versions pinned in scripts/npm/. Nothing
+# is downloaded at build time: no FetchContent, no vendored code.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
