@@ -2,6 +2,11 @@
 include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 find_package(GTest REQUIRED)
 include(GoogleTest)
+if(BBX_SANITIZE)
+  # Under the sanitizers the test code itself is built without optimisation (the libraries and
+  # apps keep -O1): it builds faster, and a sanitized run's time is spent in the libraries.
+  add_compile_options(-O0)
+endif()
 add_subdirectory(platform)
 add_subdirectory(imu)
 add_subdirectory(parse)
