@@ -19,11 +19,7 @@ seconds=${1:-90}
 fuzz_seed=${BBX_FUZZ_SEED:-1}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${2:-$root/build-fuzz}
-# -O1 with line tables, as libFuzzer's documentation suggests: it compiles faster than -O2 -g
-# (Eigen and Ceres under ASan + UBSan + coverage are most of CI's fuzz stage).
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DBBX_BUILD_FUZZ=ON \
   -DBBX_BUILD_TESTS=OFF -DBBX_BUILD_BENCH=OFF -DBBX_BUILD_RIG=OFF >/dev/null
 targets="bbx_parse_fuzz bbx_parse_outputs_fuzz bbx_imu_csv_fuzz bbx_calib_json_fuzz bbx_scenario_json_fuzz bbx_matlab_txt_fuzz"
