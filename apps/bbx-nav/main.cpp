@@ -17,25 +17,12 @@
 #include <bbx/nav/nav_output.hpp>
 #include <bbx/nav/navigate.hpp>
 #include <bbx/parse/damage.hpp>
+#include <bbx/nav/recorded_gravity.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/vehicle/mounting.hpp>
 #include <bbx/version.hpp>
 
 #include "cli.hpp"
-
-namespace {
-
-std::optional<double> recorded_gravity(const bbx::parse::ParseResult& r) {
-  const auto text = r.factory.text("gravity_local_text");
-  if (!text) return std::nullopt;
-  try {
-    const double g = std::stod(*text);
-    if (g > 9.7 && g < 9.9) return g;
-  } catch (const std::exception&) {}
-  return std::nullopt;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"bbx-nav: GPS-aided inertial navigation (error-state Kalman filter + RTS smoother)"};
@@ -103,7 +90,7 @@ int main(int argc, char** argv) {
     const auto gps = bbx::nav::gps_fixes(dump.gps.records);
     bbx::nav::NavResult r;
     try {
-      r = bbx::nav::navigate({samples, gps.fixes, m.body_from_mpu, recorded_gravity(dump)}, p);
+      r = bbx::nav::navigate({samples, gps.fixes, m.body_from_mpu, bbx::nav::recorded_gravity_mps2(dump)}, p);
     } catch (const Failure&) {
       throw;
     } catch (const std::exception& e) { throw Failure(ExitCode::invalid, std::string("navigation failed: ") + e.what()); }

@@ -14,6 +14,7 @@ add_library(bbx_nav
   src/navigate.cpp
   src/params.cpp
   src/query.cpp
+  src/recorded_gravity.cpp
   src/setup.cpp
   src/smoother.cpp
   src/wgs84.cpp

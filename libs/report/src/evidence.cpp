@@ -14,6 +14,7 @@
 #include <bbx/event/capture.hpp>
 #include <bbx/io/exit_code.hpp>
 #include <bbx/nav/gps_fix.hpp>
+#include <bbx/nav/recorded_gravity.hpp>
 #include <bbx/parse/damage.hpp>
 #include <bbx/version.hpp>
 
@@ -28,20 +29,6 @@ parse::ParseResult parse_input(const io::Input& in) {
   options.source_name = in.name;
   options.input_sha256 = in.sha256;
   return parse::parse_dump(in.bytes, options);
-}
-
-/// The dump's recorded local gravity (factory record `gravity_local_text`), as bbx-nav reads it:
-/// accepted only within 9.7..9.9 m/s^2.
-std::optional<double> recorded_gravity_mps2(const parse::ParseResult& r) {
-  const auto text = r.factory.text("gravity_local_text");
-  if (!text) return std::nullopt;
-  try {
-    const double g = std::stod(*text);
-    if (g > 9.7 && g < 9.9) return g;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  return std::nullopt;
 }
 
 void calibrate(Evidence& e, const ReportParams& params) {
@@ -99,7 +86,7 @@ void analyse_events(Evidence& e, const ReportParams& params) {
 void navigate(Evidence& e) {
   const auto gps = nav::gps_fixes(e.dump.gps.records);
   try {
-    e.nav = nav::navigate({e.samples, gps.fixes, e.mounting.body_from_mpu, recorded_gravity_mps2(e.dump)},
+    e.nav = nav::navigate({e.samples, gps.fixes, e.mounting.body_from_mpu, nav::recorded_gravity_mps2(e.dump)},
                           e.nav_params);
   } catch (const std::exception& ex) {
     e.nav_problem = std::string("navigation failed: ") + ex.what();
