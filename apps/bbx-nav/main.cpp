@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     const auto gps = bbx::nav::gps_fixes(dump.gps.records);
     bbx::nav::NavResult r;
     try {
-      r = bbx::nav::navigate({samples, gps.fixes, m.body_from_mpu, bbx::nav::recorded_gravity_mps2(dump)}, p);
+      r = bbx::nav::navigate({samples, gps.fixes, m.body_from_mpu, bbx::nav::recorded_gravity_mps2(dump), bbx::nav::imu_filter_delay(dump)}, p);
     } catch (const Failure&) {
       throw;
     } catch (const std::exception& e) { throw Failure(ExitCode::invalid, std::string("navigation failed: ") + e.what()); }

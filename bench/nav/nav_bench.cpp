@@ -19,7 +19,8 @@ struct Input {
   std::vector<bbx::imu::ImuSample> samples;
   std::vector<bbx::nav::GpsFix> gps;
   Eigen::Matrix3d body_from_mpu;
-  [[nodiscard]] bbx::nav::NavInput nav_input() const { return {samples, gps, body_from_mpu, std::nullopt}; }
+  std::optional<bbx::nav::ImuFilterDelay> delay;
+  [[nodiscard]] bbx::nav::NavInput nav_input() const { return {samples, gps, body_from_mpu, std::nullopt, delay}; }
 };
 
 const Input& input() {
@@ -34,6 +35,7 @@ const Input& input() {
     if (r.samples.size() > 12720) r.samples.resize(12720);
     r.gps = navtest::firmware1_gps(sim, scenario);
     r.body_from_mpu = scenario.body_from_mpu;
+    r.delay = bbx::nav::imu_filter_delay(scenario.sensor.dlpf_code, scenario.sensor.accel_dlpf_code);
     return r;
   }();
   return in;

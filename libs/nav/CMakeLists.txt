@@ -8,6 +8,7 @@ add_library(bbx_nav
   src/forward.cpp
   src/geomagnetic.cpp
   src/gps_fix.cpp
+  src/imu_delay.cpp
   src/init.cpp
   src/measurements.cpp
   src/nav_output.cpp
@@ -15,6 +16,7 @@ add_library(bbx_nav
   src/params.cpp
   src/query.cpp
   src/recorded_gravity.cpp
+  src/sensor_time_noise.cpp
   src/setup.cpp
   src/smoother.cpp
   src/wgs84.cpp

@@ -34,7 +34,7 @@ TEST_P(CrashDumps, SpeedAtTimeZero) {
   const auto gps = bbx::nav::gps_fixes(dump.gps.records);
   auto params = bbx::nav::NavParams{};
   params.earth_rotation = false;  // libs/sim has no Earth rate
-  const auto r = bbx::nav::navigate({samples, gps.fixes, scenario.body_from_mpu, std::nullopt}, params);
+  const auto r = bbx::nav::navigate({samples, gps.fixes, scenario.body_from_mpu, std::nullopt, bbx::nav::imu_filter_delay(dump)}, params);
 
   const auto& trig = samples[*dump.imu.trigger_sample];
   const auto offset = bbx_test::rig_clock_offset(dir + "/mpu_log.csv", dump.imu.samples, *dump.imu.trigger_sample);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <bbx/sim/offline_run.hpp>
+
 #include "acceptance.hpp"
 #include "sim_drive.hpp"
 
@@ -15,7 +17,7 @@ class Drives : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Drives, AccuracyAgainstTruth) {
   const auto d = navtest::simulate_drive(GetParam());
-  bbx::nav::NavInput in{d.calibrated, d.gps, d.scenario.body_from_mpu, d.scenario.earth.gravity_mps2};
+  const auto in = navtest::nav_input(d);
   auto params = navtest::sim_params();
   params.forward_samples = true;  // acceptance 2 compares the filter alone
   const auto r = bbx::nav::navigate(in, params);
@@ -26,12 +28,17 @@ TEST_P(Drives, AccuracyAgainstTruth) {
             << "gps fixes alone: " << navtest::gps_position_rms_m(d) << " m rms\n"
             << "madgwick: roll " << mw.roll_rms_deg << "/" << mw.roll_max_deg << " pitch " << mw.pitch_rms_deg
             << "/" << mw.pitch_max_deg << "\n";
+  std::cout << "imu noise: gyro " << r.gyro_noise_rads_rthz << " rad/s/rtHz, accel " << r.accel_noise_mps2_rthz
+            << " m/s^2/rtHz (" << r.noise_source << "); filter delay gyro " << r.imu_delay.gyro_s << " s, accel "
+            << r.imu_delay.accel_s << " s\n";
   for (const auto& c : r.counts) std::cout << "  " << c.name << " " << c.accepted << "/" << c.rejected << "\n";
   navtest::expect_acceptance_1(s, navtest::gps_position_rms_m(d));
   // Acceptance 3: attitude NEES against the simulator's truth, chi-square bounds. The drive's
   // mean NEES, taking the attitude error as independent once per second (K samples of 3 degrees
   // of freedom), must lie below the 97.5 % point of chi2(3K) / K; and per sample, the NEES must
   // stay below the 95 % point of chi2(3) (7.815) at least 95 % of the time.
+  // The lower bound is printed, not asserted: the measurement noises and the accelerometer-bias
+  // prior are hardware values, above this simulator's (docs/nav.md "Measured"): NEES 0.5-2.2.
   const double k_indep = std::max(1.0, std::floor(s.window_s));
   const double nees_hi = navtest::chi2_quantile(3.0 * k_indep, 1.959964) / k_indep;
   const double nees_lo = navtest::chi2_quantile(3.0 * k_indep, -1.959964) / k_indep;
@@ -57,6 +64,48 @@ TEST_P(Drives, AccuracyAgainstTruth) {
             << ", truth " << kz_true.transpose() << "\n";
   for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(r.gyro_yaw_column[k] - kz_true[k]), 3.0 * r.gyro_yaw_column_sigma[k]);
   EXPECT_LE(ba_err, 0.1);
+}
+
+// The white-noise densities measured on the rests (docs/nav.md "Noise from the data") against
+// an independent reference: the same drive simulated without sensor noise, so noisy - clean is
+// the noise realisation itself; its Allan variance at one block over the whole drive.
+TEST_P(Drives, NoiseFromRestsMatchesTheSimulatedNoise) {
+  const auto d = navtest::simulate_drive(GetParam());
+  auto clean_scenario = d.scenario;
+  clean_scenario.errors = d.scenario.errors.without_noise();
+  const auto clean = bbx::sim::simulate(clean_scenario, d.scenario.seed);
+  ASSERT_EQ(clean.samples.size(), d.sim.samples.size());
+  const auto params = navtest::sim_params();
+  const auto bs = static_cast<std::size_t>(params.block_samples);
+  double sg = 0, sa = 0;
+  std::size_t pairs = 0;
+  Eigen::Vector3d pg = Eigen::Vector3d::Zero(), pa = Eigen::Vector3d::Zero();
+  for (std::size_t b = 0; (b + 1) * bs <= clean.samples.size(); ++b) {
+    Eigen::Vector3d g = Eigen::Vector3d::Zero(), a = Eigen::Vector3d::Zero();
+    for (std::size_t i = b * bs; i < (b + 1) * bs; ++i) {
+      g += d.sim.samples[i].gyro_rads - clean.samples[i].gyro_rads;
+      a += d.sim.samples[i].accel_mps2 - clean.samples[i].accel_mps2;
+    }
+    g /= static_cast<double>(bs);
+    a /= static_cast<double>(bs);
+    if (b > 0) {
+      sg += (g - pg).squaredNorm();
+      sa += (a - pa).squaredNorm();
+      ++pairs;
+    }
+    pg = g;
+    pa = a;
+  }
+  const double tau = static_cast<double>(bs) * 0.01;
+  const double ref_g = std::sqrt(sg / (6.0 * static_cast<double>(pairs)) * tau);
+  const double ref_a = std::sqrt(sa / (6.0 * static_cast<double>(pairs)) * tau);
+  const auto r = bbx::nav::navigate(navtest::nav_input(d), params);
+  std::cout << "noise from rests: gyro " << r.gyro_noise_rads_rthz << " (reference " << ref_g << "), accel "
+            << r.accel_noise_mps2_rthz << " (reference " << ref_a << "), " << r.noise_source << "\n";
+  ASSERT_EQ(r.noise_source.rfind("rests", 0), 0u) << r.noise_source;
+  // About 140 block pairs x 3 axes: the density's relative sigma is ~3.5 %.
+  EXPECT_NEAR(r.gyro_noise_rads_rthz / ref_g, 1.0, 0.15);
+  EXPECT_NEAR(r.accel_noise_mps2_rthz / ref_a, 1.0, 0.15);
 }
 
 INSTANTIATE_TEST_SUITE_P(Nav, Drives,

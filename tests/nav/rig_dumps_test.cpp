@@ -31,7 +31,7 @@ TEST_P(RigDrives, AccuracyAgainstTruth) {
   ASSERT_GT(dump.imu.samples.size(), 2000u);
   const auto samples = bbx::calib::apply_calibration(navtest::true_calibration(scenario.errors), dump.imu.samples);
   const auto gps = bbx::nav::gps_fixes(dump.gps.records);
-  const auto r = bbx::nav::navigate({samples, gps.fixes, scenario.body_from_mpu, std::nullopt}, navtest::sim_params());
+  const auto r = bbx::nav::navigate({samples, gps.fixes, scenario.body_from_mpu, std::nullopt, bbx::nav::imu_filter_delay(dump)}, navtest::sim_params());
   ASSERT_EQ(r.smoothed.size(), samples.size());
   // Matched in the middle of the drive: at rest consecutive raw samples can repeat.
   const auto offset = bbx_test::rig_clock_offset(dir + "/mpu_log.csv", dump.imu.samples, samples.size() / 2);

@@ -53,6 +53,11 @@ bbx::nav::NavParams sim_params() {
   return p;
 }
 
+bbx::nav::NavInput nav_input(const Drive& d) {
+  return {d.calibrated, d.gps, d.scenario.body_from_mpu, d.scenario.earth.gravity_mps2,
+          bbx::nav::imu_filter_delay(d.scenario.sensor.dlpf_code, d.scenario.sensor.accel_dlpf_code)};
+}
+
 std::vector<bbx::nav::GpsFix> firmware1_gps(const bbx::sim::SimResult& sim, const bbx::sim::Scenario& s) {
   std::vector<bbx::nav::GpsFix> out;
   std::optional<double> alt, hdop, vdop;

@@ -27,6 +27,9 @@ bbx::calib::Calibration true_calibration(const bbx::sim::DeviceErrors& e);
 Drive simulate_drive(const std::string& name, std::uint64_t seed = 0);
 std::vector<bbx::nav::GpsFix> firmware1_gps(const bbx::sim::SimResult& sim, const bbx::sim::Scenario& s);
 bbx::nav::NavParams sim_params();
+/// The navigator's input for a drive: samples, fixes, mounting, the scenario's gravity and the
+/// DLPF delays of its sensor configuration (register-map table, imu_delay.hpp).
+bbx::nav::NavInput nav_input(const Drive& d);
 
 struct Metrics {
   double roll_rms_deg = 0, roll_max_deg = 0, pitch_rms_deg = 0, pitch_max_deg = 0;

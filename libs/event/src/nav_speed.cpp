@@ -24,7 +24,7 @@ SpeedSeries speed_series(const nav::NavResult& result) {
 
 NavSpeed navigated_speed(std::span<const imu::ImuSample> samples, std::span<const parse::GpsRecord> gps,
                          const vehicle::Mounting& mounting, const nav::NavParams& params,
-                         std::optional<double> recorded_gravity_mps2) {
+                         std::optional<double> recorded_gravity_mps2, std::optional<nav::ImuFilterDelay> imu_delay) {
   NavSpeed out;
   if (!mounting.valid) {
     out.problem = "no valid mounting";
@@ -32,7 +32,7 @@ NavSpeed navigated_speed(std::span<const imu::ImuSample> samples, std::span<cons
   }
   try {
     const auto fixes = nav::gps_fixes(gps);
-    const nav::NavResult r = nav::navigate({samples, fixes.fixes, mounting.body_from_mpu, recorded_gravity_mps2}, params);
+    const nav::NavResult r = nav::navigate({samples, fixes.fixes, mounting.body_from_mpu, recorded_gravity_mps2, imu_delay}, params);
     SpeedSeries s = speed_series(r);
     for (std::size_t i = 0; i < s.t_s.size(); ++i)
       if (!std::isfinite(s.speed_kmh[i]) || !std::isfinite(s.speed_sigma_kmh[i])) {

@@ -19,8 +19,8 @@ Cov process_noise(const Prepared& in, const NavParams& prm, const NoiseInputs& n
   const double T = noise.duration_s, rotation_rad = noise.rotation_rad;
   const auto clipped = noise.clipped;
   Cov Q = Cov::Zero();
-  const double sg2 = prm.gyro_noise_rads_rthz * prm.gyro_noise_rads_rthz;
-  const double sa2 = prm.accel_noise_mps2_rthz * prm.accel_noise_mps2_rthz;
+  const double sg2 = in.gyro_noise_rads_rthz * in.gyro_noise_rads_rthz;
+  const double sa2 = in.accel_noise_mps2_rthz * in.accel_noise_mps2_rthz;
   const double sc2 = static_cast<double>(clipped) * prm.clipped_velocity_sigma_mps * prm.clipped_velocity_sigma_mps;
   for (int k = 0; k < 3; ++k) {
     Q(ia + k, ia + k) = sg2 * T + std::pow(prm.gyro_scale_uncertainty * rotation_rad, 2);
@@ -58,7 +58,7 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
     node0.sample = 0;
     node0.predicted = x;
     if (in.pulse[0]) last_pulse_t = in.t_s[0];
-    BlockSummary b{0, 0, in.t_s[0] - last_pulse_t <= prm.pulse_hold_s, Vec3::Zero()};
+    BlockSummary b{0, 0, in.t_s[0] - last_pulse_t <= prm.pulse_hold_s, Vec3::Zero(), in.mag[0]};
     node0.rest = update_node(in, prm, b, next_gps, in.t_s[0], x, P, out.counts);
     node0.filtered = x;
     node0.p_filt = PackedCov(P);
@@ -72,6 +72,7 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
     const Vec3 v_start = x.v;
     std::size_t clipped = 0;
     double rotation = 0.0;
+    Vec3 mag_ned = Vec3::Zero();
     for (std::size_t i = first; i <= last; ++i) {
       const double dt = in.t_s[i] - in.t_s[i - 1];
       const Vec3 w = 0.5 * (in.gyro[i - 1] + in.gyro[i]);
@@ -79,6 +80,7 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
       const Vec3 wc = corrected_rate(x, w);
       bt.add(x.q.toRotationMatrix(), f - x.ba, wc.z(), dt);
       integrate(x, w, f, dt, in.earth);
+      mag_ned += x.q * in.mag[i];
       rotation += wc.head<2>().norm() * dt;  // the z rate's share is the gyro_kz state
       if (in.clipped[i]) ++clipped;
       if (in.pulse[i]) last_pulse_t = in.t_s[i];
@@ -92,7 +94,8 @@ ForwardRun run_forward(const Prepared& in, const NavParams& prm) {
     P = node.phi.propagate(P, process_noise(in, prm, node.noise));
     node.predicted = x;
     BlockSummary b{first, last, in.t_s[last] - last_pulse_t <= prm.pulse_hold_s,
-                   (x.v - v_start) / std::max(bt.duration_s(), 1e-9)};
+                   (x.v - v_start) / std::max(bt.duration_s(), 1e-9),
+                   x.q.conjugate() * mag_ned / static_cast<double>(last - first + 1)};
     node.rest = update_node(in, prm, b, next_gps, in.t_s[last], x, P, out.counts);
     node.filtered = x;
     node.p_filt = PackedCov(P);

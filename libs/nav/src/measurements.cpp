@@ -138,15 +138,13 @@ void nhc_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
 void mag_update(const Prepared& in, const NavParams& prm, const BlockSummary& blk, Nominal& x,
                 Cov& P, Counts& c) {
   if (!prm.use_magnetometer || !in.field_ned_uT || blk.pulse_hold) return;
-  Vec3 m = Vec3::Zero();
   for (std::size_t i = blk.first; i <= blk.last; ++i) {
     if (in.mag_bad[i]) {
       c.rejected[m_mag_heading] += 1;
       return;
     }
-    m += in.mag[i];
   }
-  m /= static_cast<double>(blk.last - blk.first + 1);
+  const Vec3& m = blk.mag_body_uT;
   const Vec3& ref = *in.field_ned_uT;
   const Mat3 R = x.q.toRotationMatrix();
   const Vec3 m_ned = R * m;  // tilt compensation with the current attitude

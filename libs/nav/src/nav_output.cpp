@@ -47,6 +47,9 @@ nlohmann::json summary_json(const NavResult& r, const Eigen::Matrix3d& body_from
                              : nlohmann::json(nullptr);
   j["gravity"] = {{"value_mps2", r.gravity_mps2}, {"source", r.gravity_source}};
   j["declination"] = {{"value_deg", r.declination_deg}, {"source", r.declination_source}};
+  j["imu_filter_delay"] = {{"gyro_s", r.imu_delay.gyro_s}, {"accel_s", r.imu_delay.accel_s}, {"source", r.imu_delay.source}};
+  j["imu_noise"] = {{"gyro_rads_rthz", r.gyro_noise_rads_rthz}, {"accel_mps2_rthz", r.accel_noise_mps2_rthz},
+                    {"source", r.noise_source}};
   if (r.field)
     j["reference_field"] = {{"model", r.field->source}, {"total_uT", r.field->total_nT / 1000.0},
                             {"inclination_deg", r.field->inclination_deg}, {"declination_deg", r.field->declination_deg},
@@ -72,7 +75,7 @@ nlohmann::json summary_json(const NavResult& r, const Eigen::Matrix3d& body_from
 nlohmann::json params_json(const NavParams& p) {
   nlohmann::json j;
 #define BBX_NAV_P(name) j[#name] = p.name
-  BBX_NAV_P(block_samples); BBX_NAV_P(gyro_noise_rads_rthz); BBX_NAV_P(accel_noise_mps2_rthz);
+  BBX_NAV_P(block_samples); BBX_NAV_P(gyro_noise_rads_rthz); BBX_NAV_P(accel_noise_mps2_rthz); BBX_NAV_P(noise_from_rests); BBX_NAV_P(noise_min_rest_s);
   BBX_NAV_P(gyro_bias_walk_rads_rts); BBX_NAV_P(accel_bias_walk_mps2_rts); BBX_NAV_P(gyro_scale_uncertainty);
   BBX_NAV_P(earth_rotation); BBX_NAV_P(forward_samples); BBX_NAV_P(initial_tilt_sigma_deg); BBX_NAV_P(initial_heading_sigma_deg);
   BBX_NAV_P(initial_velocity_sigma_mps); BBX_NAV_P(initial_gyro_bias_sigma_rads); BBX_NAV_P(initial_accel_bias_sigma_mps2);

@@ -115,6 +115,10 @@ NavResult navigate(const NavInput& input, const NavParams& params) {
   r.declination_deg = s.declination_deg;
   r.declination_source = s.declination_source;
   r.gps_epoch_rate_hz = s.gps_rate_hz;
+  r.imu_delay = s.imu_delay;
+  r.gyro_noise_rads_rthz = s.prepared.gyro_noise_rads_rthz;
+  r.accel_noise_mps2_rthz = s.prepared.accel_noise_mps2_rthz;
+  r.noise_source = s.noise_source;
   for (int m = 0; m < m_count; ++m)
     r.counts.push_back({meas_names[static_cast<std::size_t>(m)], fwd.counts.accepted[static_cast<std::size_t>(m)],
                         fwd.counts.rejected[static_cast<std::size_t>(m)]});

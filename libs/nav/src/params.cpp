@@ -17,6 +17,7 @@ std::vector<std::string> NavParams::validate() const {
   check(e, "block_samples", block_samples, 1, 50);
   check(e, "gyro_noise_rads_rthz", gyro_noise_rads_rthz, 1e-6, 0.1);
   check(e, "accel_noise_mps2_rthz", accel_noise_mps2_rthz, 1e-5, 1.0);
+  check(e, "noise_min_rest_s", noise_min_rest_s, 0.5, 600.0);
   check(e, "gyro_bias_walk_rads_rts", gyro_bias_walk_rads_rts, 0.0, 1e-2);
   check(e, "gyro_scale_uncertainty", gyro_scale_uncertainty, 0.0, 0.1);
   check(e, "accel_bias_walk_mps2_rts", accel_bias_walk_mps2_rts, 0.0, 1.0);

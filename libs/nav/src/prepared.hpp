@@ -37,6 +37,8 @@ struct Prepared {
   std::optional<Vec3> field_ned_uT;  ///< reference field (true-north NED) for the mag gates
   /// Steady-state sigma of the Gauss-Markov receiver error per axis (m): horizontal, vertical.
   double gps_error_sigma_h_m = 0.0, gps_error_sigma_v_m = 0.0;
+  /// White-noise densities of the process noise (measured on the rests or the parameters).
+  double gyro_noise_rads_rthz = 0.0, accel_noise_mps2_rthz = 0.0;
   Nominal x0;
   Cov p0 = Cov::Identity();
 };
@@ -104,6 +106,10 @@ struct BlockSummary {
   std::size_t first = 0, last = 0;  ///< sample range (inclusive) of the block
   bool pulse_hold = false;          ///< a pulse sample within pulse_hold_s before the node
   Vec3 accel_ned_mps2 = Vec3::Zero();  ///< mean kinematic acceleration over the block
+  /// Mean magnetometer field of the block's samples, each rotated into the node's body frame by
+  /// the integrated attitude (R_node' R_i m_i): the plain mean is the field of the block's middle,
+  /// half a block before the node (docs/nav.md "Measurements").
+  Vec3 mag_body_uT = Vec3::Zero();
 };
 bool update_node(const Prepared& in, const NavParams& params, const BlockSummary& block,
                  std::size_t& next_gps, double t_node, Nominal& x, Cov& P, Counts& counts);

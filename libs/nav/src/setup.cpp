@@ -89,6 +89,14 @@ Setup prepare(const NavInput& input, const NavParams& prm) {
     if (p.pulse[i]) ++s.pulse_samples;
   }
 
+  if (input.imu_delay) {
+    s.imu_delay = *input.imu_delay;
+    compensate_filter_delay(p, s.imu_delay);
+  } else {
+    s.imu_delay.source = "none (DLPF codes unknown)";
+    s.warnings.push_back("gyro/accel filter delay unknown (no DLPF codes): not compensated");
+  }
+
   // Origin: the first valid fix with a position.
   const GpsFix* first = nullptr;
   for (const auto& f : input.gps)
@@ -144,6 +152,7 @@ Setup prepare(const NavInput& input, const NavParams& prm) {
     if (span > 0) s.gps_rate_hz = static_cast<double>(p.gps.size() - 1) / span;
   }
   gps_error_sigmas(p, prm);
+  s.noise_source = measure_noise(p, prm);
   initial_state(s, prm);
   return s;
 }

@@ -86,7 +86,8 @@ void analyse_events(Evidence& e, const ReportParams& params) {
 void navigate(Evidence& e) {
   const auto gps = nav::gps_fixes(e.dump.gps.records);
   try {
-    e.nav = nav::navigate({e.samples, gps.fixes, e.mounting.body_from_mpu, nav::recorded_gravity_mps2(e.dump)},
+    e.nav = nav::navigate({e.samples, gps.fixes, e.mounting.body_from_mpu, nav::recorded_gravity_mps2(e.dump),
+                           nav::imu_filter_delay(e.dump)},
                           e.nav_params);
   } catch (const std::exception& ex) {
     e.nav_problem = std::string("navigation failed: ") + ex.what();

@@ -29,6 +29,7 @@ struct NavSpeed {
 [[nodiscard]] NavSpeed navigated_speed(std::span<const imu::ImuSample> samples,
                                        std::span<const parse::GpsRecord> gps, const vehicle::Mounting& mounting,
                                        const nav::NavParams& params = {},
-                                       std::optional<double> recorded_gravity_mps2 = std::nullopt);
+                                       std::optional<double> recorded_gravity_mps2 = std::nullopt,
+                                       std::optional<nav::ImuFilterDelay> imu_delay = std::nullopt);
 
 }  // namespace bbx::event

@@ -16,6 +16,7 @@
 
 #include <bbx/nav/geomagnetic.hpp>
 #include <bbx/nav/gps_fix.hpp>
+#include <bbx/nav/imu_delay.hpp>
 #include <bbx/nav/params.hpp>
 #include <bbx/imu/sample.hpp>
 
@@ -30,6 +31,9 @@ struct NavInput {
   Eigen::Matrix3d body_from_mpu = Eigen::Matrix3d::Identity();
   /// The dump's recorded local gravity, if it has one (used unless params override it).
   std::optional<double> recorded_gravity_mps2;
+  /// The gyro / accelerometer low-pass group delays (imu_delay.hpp, from the dump's DLPF codes);
+  /// nullopt: not compensated (a warning; the attitude then lags by yaw rate x delay).
+  std::optional<ImuFilterDelay> imu_delay;
 };
 
 /// State at one IMU sample. Attitude is ned_from_body (vehicle frame, true north).
@@ -73,6 +77,11 @@ struct NavResult {
   std::optional<GeomagneticField> field;  ///< reference field used (IGRF-13) if known
   double declination_deg = 0.0;
   std::string declination_source;
+  ImuFilterDelay imu_delay;  ///< delays compensated (zero and source "none" when unknown)
+  /// White-noise densities the filter used (NavParams::noise_from_rests: measured on the dump's
+  /// rests, else the parameters) and where they came from.
+  double gyro_noise_rads_rthz = 0.0, accel_noise_mps2_rthz = 0.0;
+  std::string noise_source;
   double gps_epoch_rate_hz = 0.0;
   std::vector<MeasurementCount> counts;
   std::size_t clipped_samples = 0;

@@ -13,8 +13,13 @@ struct NavParams {
   int block_samples = 10;
 
   // IMU noise (continuous-time densities) and bias random walks.
-  double gyro_noise_rads_rthz = 3.5e-4;       ///< 2x MPU-9250 Table 1 (0.01 dps/rtHz); 1e-5..1e-1
-  double accel_noise_mps2_rthz = 0.03;        ///< white specific-force noise incl. vibration; 1e-4..1
+  /// Fallbacks when the dump has no usable rest (noise_from_rests) or when that is off.
+  double gyro_noise_rads_rthz = 3.5e-4;       ///< 2x MPU-9250 Table 1 (0.01 dps/rtHz); 1e-6..1e-1
+  double accel_noise_mps2_rthz = 0.03;        ///< white specific-force noise incl. vibration; 1e-5..1
+  /// Measure the gyro and accelerometer white-noise densities on the dump's rests (Allan
+  /// deviation at one block, docs/nav.md "Noise from the data") instead of the two above.
+  bool noise_from_rests = true;
+  double noise_min_rest_s = 3.0;              ///< rest time needed for that (s, 0.5..600)
   double gyro_bias_walk_rads_rts = 2e-5;      ///< gyro bias random walk; 0..1e-2
   double accel_bias_walk_mps2_rts = 2e-4;     ///< accel bias random walk; 0..1
   /// Relative uncertainty of the gyro scale factor / cross-axis terms (not calibrated: bbx::calib
