@@ -5,6 +5,7 @@ add_library(bbx_platform
   src/huge_pages.cpp
   src/ordered_writer.cpp
   src/sha256.cpp
+  src/trailing_sha256.cpp
 )
 add_library(bbx::platform ALIAS bbx_platform)
 target_include_directories(bbx_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

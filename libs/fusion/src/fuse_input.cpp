@@ -15,6 +15,8 @@
 #include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/parse/imu_csv.hpp>
+#include <bbx/platform/ordered_writer.hpp>
+#include <bbx/platform/prefetcher.hpp>
 #include <bbx/version.hpp>
 
 namespace bbx::fusion {
@@ -86,11 +88,10 @@ std::vector<imu::ImuSample> read_csv_samples(const io::Input& input, bool marg) 
   return std::move(table.samples);
 }
 
-// An imu.csv fused as it is read (not held whole): a pass over the t_s column first (the sample
-// period is the median of every step), then the rows parsed and calibrated a block at a time as
-// the filter asks for them. The same samples in the same order as read_csv_samples, the same
-// errors. (Parsing the blocks on a worker thread ahead of the filter gained 7-8 % on 1 M samples,
-// under issue 10's 10 % bar for a speed trick: bench/README.md.)
+// An imu.csv fused as it is read (not held whole): the rows parsed and calibrated a block at a
+// time on a worker thread (platform::Prefetcher), ahead of the filter and, at the start, beside
+// the pass over the t_s column (the sample period is the median of every step). The same
+// samples in the same order as read_csv_samples, the same errors.
 struct CsvStream {
   FusionResult fused;
   SamplePeriodEstimate steps;
@@ -98,32 +99,38 @@ struct CsvStream {
 };
 
 constexpr std::size_t stream_block_rows = 4096;  // ~0.5 MB of samples: stays in cache
+constexpr std::size_t stream_blocks_ahead = 32;  // 16 MB: the worker parses on during the t_s pass
 
 CsvStream fuse_csv_stream(const io::Input& input, parse::ImuCsvReader& reader,
                           const std::optional<calib::ImuModel>& model, FuseParams params,
                           std::ostream& out) {
+  std::size_t row = 0;
+  const parse::ImuCsvColumns has = reader.has();
+  platform::Prefetcher<std::vector<imu::ImuSample>> blocks(
+      [&](std::vector<imu::ImuSample>& block) {
+        if (!reader.read(block, stream_block_rows)) return false;
+        number_rows(block, row, has);
+        row += block.size();
+        if (model)
+          for (auto& s : block) s = model->apply(s);
+        return true;
+      },
+      std::min(1u, platform::OrderedWriter::default_workers()), stream_blocks_ahead);
   CsvStream stream;
   const auto t_s = reader.t_s_column();
-  std::vector<imu::ImuSample> block;
-  if (!t_s) {  // a bad t_s cell: read() names it (or a row before it)
-    while (reader.read(block, stream_block_rows)) {}
+  if (!t_s) {  // a bad t_s cell: the rows before it are read, then read() names it
+    while (blocks.next() != nullptr) {}
     throw std::logic_error("the t_s pass rejected a row that the reader accepts");
   }
   stream.samples = t_s->size();
   throw_if_too_few(input, stream.samples);
   stream.steps = estimate_sample_period(*t_s);
   if (!params.sample_period_s) params.sample_period_s = stream.steps.sample_period_s;
-  const parse::ImuCsvColumns has = reader.has();
-  std::size_t row = 0;
   OrientationCsvWriter writer(out);
   stream.fused = fuse_blocks(
-      [&]() -> std::span<const imu::ImuSample> {
-        if (!reader.read(block, stream_block_rows)) return {};
-        number_rows(block, row, has);
-        row += block.size();
-        if (model)
-          for (auto& s : block) s = model->apply(s);
-        return block;
+      [&blocks]() -> std::span<const imu::ImuSample> {
+        const auto* block = blocks.next();
+        return block ? std::span<const imu::ImuSample>(*block) : std::span<const imu::ImuSample>{};
       },
       params, [&writer](const OrientationSample& s) { writer.write(s); });
   writer.finish();

@@ -3,13 +3,15 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <bbx/platform/huge_pages.hpp>
-#include <bbx/platform/sha256.hpp>
+#include <bbx/platform/ordered_writer.hpp>
+#include <bbx/platform/trailing_sha256.hpp>
 
 namespace bbx::io {
 
@@ -44,10 +46,17 @@ class Fd {
   bool owned_;
 };
 
-// Reads until EOF, refusing more than max_bytes (an endless pipe stops at the limit).
-std::string read_all(int fd, const std::string& name, std::uint64_t expected,
-                     std::uint64_t max_bytes) {
+struct ReadBytes {
   std::string bytes;
+  std::string sha256;
+};
+
+// Reads until EOF, refusing more than max_bytes (an endless pipe stops at the limit), and hashes
+// the bytes as they arrive: with a second core the hash trails the read on a worker
+// (platform::TrailingSha256), else each piece is hashed while it is still in cache.
+ReadBytes read_all(int fd, const std::string& name, std::uint64_t expected, std::uint64_t max_bytes) {
+  ReadBytes out;
+  std::string& bytes = out.bytes;
   constexpr std::size_t chunk = 1 << 16;
   if (expected > 0) {
     // Room for the whole file plus the chunk of the read that finds the end, so the buffer is
@@ -55,9 +64,14 @@ std::string read_all(int fd, const std::string& name, std::uint64_t expected,
     bytes.reserve(static_cast<std::size_t>(expected) + chunk);
     platform::advise_huge_pages(bytes.data(), bytes.capacity());  // a hint (huge_pages.hpp)
   }
+  // The worker needs a buffer that stays put: a file of known size (a pipe's buffer regrows).
+  platform::TrailingSha256 hash(expected > 0 && platform::OrderedWriter::default_workers() > 0);
   std::size_t used = 0;
   for (;;) {
-    if (bytes.size() < used + chunk) bytes.resize(used + chunk);
+    if (bytes.size() < used + chunk) {
+      if (used + chunk > bytes.capacity()) hash.settle();  // the file grew: the buffer moves
+      bytes.resize(used + chunk);
+    }
     const ssize_t n = ::read(fd, bytes.data() + used, chunk);
     if (n < 0) {
       if (errno == EINTR) continue;
@@ -68,9 +82,11 @@ std::string read_all(int fd, const std::string& name, std::uint64_t expected,
     if (used > max_bytes)
       unreadable(name, "more than the input limit of " + std::to_string(max_bytes) +
                            " bytes (an endless stream?); nothing processed");
+    hash.publish(bytes.data(), used);
   }
   bytes.resize(used);
-  return bytes;
+  out.sha256 = hash.hex_digest();
+  return out;
 }
 
 }  // namespace
@@ -110,9 +126,10 @@ Input read_input(const std::string& path, const ReadParams& params) {
     in.resolved = std::filesystem::canonical(path, ec).string();
   }
   in.id = {static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino), true};
-  in.bytes = read_all(fd.get(), name, S_ISREG(st.st_mode) ? static_cast<std::uint64_t>(st.st_size) : 0,
-                      params.max_bytes);
-  in.sha256 = platform::sha256_hex(in.bytes);
+  ReadBytes read = read_all(fd.get(), name, S_ISREG(st.st_mode) ? static_cast<std::uint64_t>(st.st_size) : 0,
+                            params.max_bytes);
+  in.bytes = std::move(read.bytes);
+  in.sha256 = std::move(read.sha256);
   in.kind = classify(in.bytes);
   return in;
 }

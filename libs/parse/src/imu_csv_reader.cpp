@@ -14,6 +14,8 @@
 
 #include <fmt/format.h>
 
+#include "csv_real.hpp"
+
 namespace bbx::parse {
 namespace {
 
@@ -86,9 +88,7 @@ class ImuCsvReader::Impl {
       if (start == std::string_view::npos) return std::nullopt;
       const std::string_view cell = line.substr(start, line.find(',', start) - start);
       double v = 0.0;
-      const auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-      if (cell.empty() || ec != std::errc() || p != cell.data() + cell.size() || !std::isfinite(v))
-        return std::nullopt;
+      if (!detail::csv_real(cell, v) || !std::isfinite(v)) return std::nullopt;
       t_s.push_back(v);
     }
     return t_s;
@@ -205,8 +205,7 @@ class ImuCsvReader::Impl {
   double real(std::size_t k, std::size_t no) const {
     const std::string_view s = cell(k, no);
     double v = 0.0;
-    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size()) {
+    if (!detail::csv_real(s, v)) {
       fail(no, col(k), fmt::format("{}: '{}' is not a decimal number", imu_csv_columns[k], s));
     }
     if (!std::isfinite(v)) {

@@ -1,23 +1,40 @@
 #include <bbx/platform/sha256.hpp>
 
 #include <array>
-#include <memory>
 #include <stdexcept>
 
 #include <openssl/evp.h>
 
 namespace bbx::platform {
 
-std::string sha256_hex(std::string_view bytes) {
-  const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(),
-                                                                     &EVP_MD_CTX_free);
+struct Sha256::Context {
+  std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> evp{EVP_MD_CTX_new(), &EVP_MD_CTX_free};
+  bool spent = false;
+};
+
+namespace {
+[[noreturn]] void fail(const char* what) { throw std::runtime_error(std::string("SHA-256: ") + what); }
+}  // namespace
+
+Sha256::Sha256() : ctx_(std::make_unique<Context>()) {
+  if (!ctx_->evp || EVP_DigestInit_ex(ctx_->evp.get(), EVP_sha256(), nullptr) != 1)
+    fail("OpenSSL EVP digest init failed");
+}
+Sha256::Sha256(Sha256&&) noexcept = default;
+Sha256& Sha256::operator=(Sha256&&) noexcept = default;
+Sha256::~Sha256() = default;
+
+void Sha256::update(std::string_view bytes) {
+  if (!ctx_ || ctx_->spent) fail("update after the digest was taken");
+  if (EVP_DigestUpdate(ctx_->evp.get(), bytes.data(), bytes.size()) != 1) fail("OpenSSL EVP digest update failed");
+}
+
+std::string Sha256::hex_digest() {
+  if (!ctx_ || ctx_->spent) fail("the digest was already taken");
   std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
   unsigned int len = 0;
-  if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1 ||
-      EVP_DigestUpdate(ctx.get(), bytes.data(), bytes.size()) != 1 ||
-      EVP_DigestFinal_ex(ctx.get(), digest.data(), &len) != 1) {
-    throw std::runtime_error("SHA-256: OpenSSL EVP digest failed");
-  }
+  if (EVP_DigestFinal_ex(ctx_->evp.get(), digest.data(), &len) != 1) fail("OpenSSL EVP digest final failed");
+  ctx_->spent = true;
   static constexpr char hex[] = "0123456789abcdef";
   std::string out;
   out.reserve(2 * len);
@@ -26,6 +43,12 @@ std::string sha256_hex(std::string_view bytes) {
     out.push_back(hex[digest[i] & 0x0F]);
   }
   return out;
+}
+
+std::string sha256_hex(std::string_view bytes) {
+  Sha256 sha;
+  sha.update(bytes);
+  return sha.hex_digest();
 }
 
 }  // namespace bbx::platform
