@@ -108,6 +108,34 @@ TEST_P(Drives, NoiseFromRestsMatchesTheSimulatedNoise) {
   EXPECT_NEAR(r.accel_noise_mps2_rthz / ref_a, 1.0, 0.15);
 }
 
+// Without the magnetometer the heading is unknown until the car rolls: the GPS course aligns it
+// (NavParams::course_align_*). Before that alignment existed the launch settled 40 deg off with a
+// 1.2 deg sigma. Scored from 10 s after the first GPS speed above the alignment speed; the
+// heading within 2 deg RMS and the attitude covariance not too small for its errors.
+TEST_P(Drives, WithoutTheMagnetometerTheCourseAlignsTheHeading) {
+  const auto d = navtest::simulate_drive(GetParam());
+  auto params = navtest::sim_params();
+  params.use_magnetometer = false;
+  const auto r = bbx::nav::navigate(navtest::nav_input(d), params);
+  double t_moving = -1.0;
+  for (const auto& f : d.gps)
+    if (f.valid && f.speed_mps && *f.speed_mps >= params.course_align_min_speed_mps) {
+      t_moving = f.t_fix_s;
+      break;
+    }
+  ASSERT_GE(t_moving, 0.0) << "the drive never reaches the alignment speed";
+  const auto s = navtest::compare(d, r.smoothed, t_moving + 10.0);
+  std::cout << navtest::describe("no magnetometer, smoothed", s) << "\n";
+  std::size_t aligned = 0;
+  for (const auto& c : r.counts)
+    if (c.name == "gps_course_heading") aligned = c.accepted;
+  EXPECT_GE(aligned, 1u);
+  EXPECT_LE(s.heading_rms_deg, 2.0);
+  EXPECT_LE(s.position_rms_m, 5.0);
+  const double k_indep = s.window_s;
+  EXPECT_LE(s.nees_mean, navtest::chi2_quantile(3.0 * k_indep, 1.959964) / k_indep);
+}
+
 INSTANTIATE_TEST_SUITE_P(Nav, Drives,
                          ::testing::Values("nav_launch_0_100", "nav_hard_braking", "nav_roundabout",
                                            "nav_hill_climb", "nav_gps_outage_turn"));

@@ -19,6 +19,54 @@ void count(Counts& c, Meas m, const UpdateResult& u) {
   (u.accepted ? c.accepted : c.rejected)[m] += 1;
 }
 
+// Vehicle heading psi = azimuth of the body x axis in NED, and its Jacobian with respect to the
+// local attitude error: x_ned = R Exp(dtheta) e_x ~ R e_x - R [e_x]x dtheta.
+struct HeadingJacobian {
+  double heading_rad;
+  Eigen::RowVector3d h_theta;
+};
+HeadingJacobian vehicle_heading(const Nominal& x) {
+  const Mat3 R = x.q.toRotationMatrix();
+  const Vec3 ax = R.col(0);
+  const double h2 = std::max(ax.head<2>().squaredNorm(), 1e-12);
+  const Eigen::RowVector3d grad(-ax.y() / h2, ax.x() / h2, 0.0);
+  return {std::atan2(ax.y(), ax.x()), -grad * R * skew(Vec3::UnitX())};
+}
+
+// An absolute heading has been measured (magnetometer or GPS course) since the start.
+bool heading_observed(const Counts& c) { return c.accepted[m_mag_heading] + c.accepted[m_course_align] > 0; }
+
+// Coarse heading alignment (NavParams::course_align_*): the GPS course as the vehicle heading
+// until an absolute heading was measured or while its sigma is large, when the car rolls above
+// the speed limit and turns slowly (course = heading but for side slip and the course noise).
+bool course_align_update(const Prepared& in, const NavParams& prm, const BlockSummary& blk, double speed_mps,
+                         double course_rad, Nominal& x, Cov& P, Counts& c) {
+  if (blk.pulse_hold || speed_mps < prm.course_align_min_speed_mps) return false;
+  double yaw_rate = 0.0;
+  for (std::size_t i = blk.first; i <= blk.last; ++i) yaw_rate += in.gyro[i].z() - x.bg.z();
+  yaw_rate /= static_cast<double>(blk.last - blk.first + 1);
+  if (std::abs(yaw_rate) > prm.course_align_max_yaw_rate_rads) return false;  // slip grows in a turn
+  Jacobian<1> H = Jacobian<1>::Zero();
+  const HeadingJacobian hj = vehicle_heading(x);
+  H.block<1, 3>(0, ia) = hj.h_theta;
+  const double var = (H * P * H.transpose())(0, 0);
+  if (heading_observed(c) && var <= std::pow(prm.course_align_heading_sigma_deg * rad, 2)) return false;
+  // What was integrated with the unknown heading is forgotten first: the heading (a rotation about
+  // the vertical), the velocity (up to the speed) and the position (what that velocity error
+  // integrates to over a GPS correlation time) are given back their prior uncertainty, so that
+  // the course and this epoch's GPS position and velocity set them (a coarse in-motion alignment,
+  // Groves2013 sec. 14.2.3).
+  const Vec3 up_body = x.q.toRotationMatrix().transpose().col(2);
+  const double sh = prm.initial_heading_sigma_deg * rad;
+  P.block<3, 3>(ia, ia) += sh * sh * up_body * up_body.transpose();
+  P.block<3, 3>(iv, iv) += Mat3::Identity() * speed_mps * speed_mps;
+  P.block<3, 3>(ip, ip) += Mat3::Identity() * std::pow(speed_mps * prm.gps_error_correlation_s, 2);
+  const double s = std::hypot(prm.course_align_sigma_deg * rad, prm.gps_velocity_sigma_mps / speed_mps);
+  Eigen::Matrix<double, 1, 1> r(wrap_pi(course_rad - hj.heading_rad));
+  count<1>(c, m_course_align, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(s * s), 1e9));
+  return true;
+}
+
 // GPS epochs whose epoch time is in (t_prev, t_node]: the state is extrapolated back to the
 // epoch with the node's velocity / acceleration (first order; the gap is < one block).
 void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& blk,
@@ -34,6 +82,11 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
     }
     c.accepted[m_gps_invalid] += 1;
     const double dt = t_node - e.t_epoch_s;
+    // An alignment epoch takes the GPS position and velocity ungated too: what was integrated
+    // with the wrong heading would fail the gates from then on (and never recover).
+    const bool aligned = f.speed_mps && f.course_deg &&
+                         course_align_update(in, prm, blk, *f.speed_mps, *f.course_deg * rad, x, P, c);
+    const double gate = aligned ? 1e9 : prm.gps_gate_chi2;
     // With the Gauss-Markov receiver error in the state (gps_error_correlation_s > 0) only the
     // uncorrelated part is measurement noise; without it, the whole HDOP x UERE.
     const bool gm = prm.gps_error_correlation_s > 0.0;
@@ -45,7 +98,7 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
       H.block<2, 2>(0, iv) = -dt * Eigen::Matrix2d::Identity();
       H.block<2, 2>(0, igps) = Eigen::Matrix2d::Identity();
       const Eigen::Vector2d r = e.ned_m->head<2>() - (x.p - x.v * dt + x.gps_err).head<2>();
-      count<2>(c, m_gps_position, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sh * sh, prm.gps_gate_chi2));
+      count<2>(c, m_gps_position, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sh * sh, gate));
     }
     {  // altitude (stored from an earlier epoch by firmware 1: gps_altitude_lag_s)
       const double dta = dt + (f.epoch_coherent ? 0.0 : prm.gps_altitude_lag_s);
@@ -65,7 +118,7 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
       H.block<2, 2>(0, iv) = Eigen::Matrix2d::Identity();
       const Eigen::Vector2d z(s * std::cos(crs), s * std::sin(crs));
       const Eigen::Vector2d r = z - (x.v - blk.accel_ned_mps2 * dt).head<2>();
-      count<2>(c, m_gps_velocity, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sig * sig, prm.gps_gate_chi2));
+      count<2>(c, m_gps_velocity, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sig * sig, gate));
     }
   }
 }
@@ -111,7 +164,9 @@ void rest_updates(const Prepared& in, const NavParams& prm, const BlockSummary& 
 // No lateral / vertical velocity in the body frame: v_b = R' v, H_theta = [v_b]x, H_v = R'.
 void nhc_update(const Prepared& in, const NavParams& prm, const BlockSummary& blk, Nominal& x,
                 Cov& P, Counts& c) {
-  if (blk.pulse_hold || x.v.norm() < prm.nhc_min_speed_mps) return;
+  // Before any absolute heading the constraint would tie the velocity to an unknown heading, and
+  // the GPS velocity that could correct it would then fail its gate.
+  if (blk.pulse_hold || x.v.norm() < prm.nhc_min_speed_mps || !heading_observed(c)) return;
   Vec3 f = Vec3::Zero(), w = Vec3::Zero();
   for (std::size_t i = blk.first; i <= blk.last; ++i) {
     f += in.accel[i] - x.ba;

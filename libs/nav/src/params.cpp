@@ -38,6 +38,10 @@ std::vector<std::string> NavParams::validate() const {
   check(e, "gps_gate_chi2", gps_gate_chi2, 1.0, 1e6);
   check(e, "gps_altitude_lag_s", gps_altitude_lag_s, 0.0, 2.0);
   check(e, "mag_heading_sigma_deg", mag_heading_sigma_deg, 0.05, 90.0);
+  check(e, "course_align_heading_sigma_deg", course_align_heading_sigma_deg, 0.1, 180.0);
+  check(e, "course_align_min_speed_mps", course_align_min_speed_mps, 0.5, 100.0);
+  check(e, "course_align_sigma_deg", course_align_sigma_deg, 0.1, 45.0);
+  check(e, "course_align_max_yaw_rate_rads", course_align_max_yaw_rate_rads, 0.001, 5.0);
   check(e, "mag_field_tolerance", mag_field_tolerance, 0.0, 1.0);
   check(e, "mag_dip_tolerance_deg", mag_dip_tolerance_deg, 0.0, 90.0);
   if (declination_deg) check(e, "declination_deg", *declination_deg, -180.0, 180.0);

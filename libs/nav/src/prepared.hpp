@@ -15,11 +15,11 @@ namespace bbx::nav::detail {
 
 enum Meas : int {
   m_gps_position, m_gps_altitude, m_gps_velocity, m_gps_invalid, m_mag_heading, m_zupt, m_zaru,
-  m_nhc, m_count
+  m_nhc, m_course_align, m_count
 };
 inline constexpr std::array<const char*, m_count> meas_names{
     "gps_position", "gps_altitude", "gps_velocity", "gps_fix_quality", "mag_heading",
-    "zero_velocity", "zero_rate", "non_holonomic"};
+    "zero_velocity", "zero_rate", "non_holonomic", "gps_course_heading"};
 
 struct GpsEpoch {
   double t_epoch_s = 0.0;

@@ -58,6 +58,18 @@ struct NavParams {
   double gps_gate_chi2 = 25.0;          ///< reject innovations above this Mahalanobis^2
   /// Firmware 1 stores the RMC of epoch k with the GGA (altitude) of epoch k-1: altitude lag, s.
   double gps_altitude_lag_s = 1.0;
+  /// Heading from the GPS course until an absolute heading was measured (no magnetometer, or none
+  /// accepted yet), and later whenever the heading sigma exceeds `course_align_heading_sigma_deg`:
+  /// when the car rolls above `course_align_min_speed_mps`, turning slower than
+  /// `course_align_max_yaw_rate_rads`, the course is a heading measurement of sigma
+  /// hypot(`course_align_sigma_deg` (side slip), gps_velocity_sigma_mps / speed), ungated; the
+  /// non-holonomic constraint waits for a first absolute heading. Without it a heading
+  /// tens of degrees off makes the constraint and GPS updates fail their gates, and the filter
+  /// settles on the wrong heading with a small sigma.
+  double course_align_heading_sigma_deg = 10.0;
+  double course_align_min_speed_mps = 3.0;
+  double course_align_sigma_deg = 3.0;
+  double course_align_max_yaw_rate_rads = 0.1;
 
   // Magnetometer heading.
   bool use_magnetometer = true;
