@@ -1,4 +1,5 @@
 // The bbx filter's building blocks against constructed inputs with known truth (issue 13).
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -159,7 +160,9 @@ TEST(BbxAhrs, ValidateNamesEveryBadParameter) {
   p.tilt_tau_s = 0.0;
   p.heading_tau_s = std::nan("");
   p.mag.norm_tol = 2.0;
-  EXPECT_EQ(p.validate().size(), 3u);
+  p.heading_doubt_deg = 0.0;
+  p.tilt_agree_deg = 20.0;
+  EXPECT_EQ(p.validate().size(), 5u);
   EXPECT_THROW(BbxAhrs(p, 0.01), std::invalid_argument);
   EXPECT_THROW(BbxAhrs(BbxAhrsParams{}, 0.0), std::invalid_argument);
 }
@@ -190,6 +193,85 @@ TEST(BbxOffline, FollowsAKnownRotation) {
   }
   EXPECT_LT(worst_online, 1.0);
   EXPECT_LT(worst_offline, 1.0);
+}
+
+// Tilt error: the angle between the estimated and the true vertical.
+double tilt_error_deg(const BbxAhrs& f, const Eigen::Quaterniond& truth) {
+  const Eigen::Vector3d up_est = f.state().nwu_from_f.conjugate() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up_true = truth.conjugate() * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(up_est.dot(up_true), -1.0, 1.0)) * deg;
+}
+
+// Heading error: the rotation about the vertical between estimate and truth.
+double heading_error_deg(const BbxAhrs& f, const Eigen::Quaterniond& truth) {
+  const Eigen::Matrix3d err = (f.state().nwu_from_f * truth.conjugate()).toRotationMatrix();
+  return std::atan2(err(1, 0), err(0, 0)) * deg;
+}
+
+// Level device, braking at 4 m/s^2 with 1 m/s^2 of 15 Hz vibration (so never still), then
+// standing: the rest test compares with the mean of the still interval, so rest begins
+// rest_min_s after the stop (a low-pass test waited for the braking to leave it, ~1.5 s), and
+// the tilt low-pass restarts from gravity then.
+TEST(BbxAhrs, ARestAfterAHardStopBeginsAfterRestMinAndRestartsTheTilt) {
+  const Static s = at_rest(0.0, 0.0, 0.0);
+  const BbxAhrsParams p;
+  BbxAhrs f(p, 0.01);
+  for (int k = 0; k < 300; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
+  for (int k = 0; k < 300; ++k) {  // specific force = -linear acceleration + gravity (up)
+    const Eigen::Vector3d a(4.0, 0.0, 9.81 + std::sin(2.0 * 3.14159265358979 * 15.0 * k * 0.01 + 0.3));
+    EXPECT_FALSE(f.update(Eigen::Vector3d::Zero(), a, s.mag_uT, true).at_rest);
+  }
+  ASSERT_GT(tilt_error_deg(f, s.nwu_from_f), 5.0);  // the braking tilted the estimate
+  int rest_at = -1;
+  for (int k = 0; k < 200 && rest_at < 0; ++k)
+    if (f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true).at_rest) rest_at = k;
+  EXPECT_GE(rest_at, static_cast<int>(p.rest_min_s / 0.01) - 2);
+  EXPECT_LE(rest_at, static_cast<int>(p.rest_min_s / 0.01) + 1);
+  // Restarted from gravity alone: the small-angle tilt step leaves ~2 % for the next update.
+  for (int k = 0; k < 5; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
+  EXPECT_LT(tilt_error_deg(f, s.nwu_from_f), 0.01);
+}
+
+// Level device heading north (dip 66 deg), converged at rest, then accelerating at 1 m/s^2
+// towards west for 8 s and at constant speed for 12 s (both with 15 Hz vibration): the tilt
+// estimate takes in the acceleration (5.3 deg about north, which turns the measured field by
+// tan(66 deg) = 2.25 times as much, 12 deg) and gives it back. The heading, its step shrunk while
+// the accelerometer moves the tilt, follows that field by less than 3.5 deg (4.4 deg without the
+// doubt, heading_doubt_deg 90).
+TEST(BbxAhrs, HeadingWaitsWhileASustainedAccelerationTiltsTheEstimate) {
+  const Static s = at_rest(0.0, 0.0, 0.0);
+  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  for (int k = 0; k < 2000; ++k) f.update(Eigen::Vector3d::Zero(), s.accel_mps2, s.mag_uT, true);
+  double tilt_max = 0.0, heading_max = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double vib = std::sin(2.0 * 3.14159265358979 * 15.0 * k * 0.01 + 0.3);
+    const Eigen::Vector3d a(0.0, k < 800 ? 1.0 : 0.0, 9.81 + vib);
+    f.update(Eigen::Vector3d::Zero(), a, s.mag_uT, true);
+    tilt_max = std::max(tilt_max, tilt_error_deg(f, s.nwu_from_f));
+    heading_max = std::max(heading_max, std::abs(heading_error_deg(f, s.nwu_from_f)));
+  }
+  EXPECT_GT(tilt_max, 5.0);
+  EXPECT_LT(heading_max, 3.5);
+}
+
+// Level device turning 180 deg about the vertical at 30 deg/s with a 0.5 % cross-axis gyro error
+// (the z rate leaks into x): the gyro alone tilts the attitude by 0.9 deg; the accelerometer,
+// exact here, agrees with the estimate within tilt_agree_deg, so the faster gain keeps the tilt
+// error below 0.25 deg through the turn (0.38 deg with tilt_agree_deg 0).
+TEST(BbxAhrs, AGyroCrossAxisErrorInATurnIsRemovedWhileTheAccelerometerAgrees) {
+  const Static s0 = at_rest(0.0, 0.0, 0.0);
+  BbxAhrs f(BbxAhrsParams{}, 0.01);
+  for (int k = 0; k < 300; ++k) f.update(Eigen::Vector3d::Zero(), s0.accel_mps2, s0.mag_uT, true);
+  const double rate = 30.0 / deg;
+  Eigen::Quaterniond q = s0.nwu_from_f;
+  double tilt_max = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    q = Eigen::AngleAxisd(rate * 0.01, Eigen::Vector3d::UnitZ()) * q;
+    f.update(Eigen::Vector3d(0.005 * rate, 0.0, rate), q.conjugate() * Eigen::Vector3d(0.0, 0.0, 9.81),
+             q.conjugate() * Eigen::Vector3d(20.0, 0.0, -45.0), true);
+    tilt_max = std::max(tilt_max, tilt_error_deg(f, q));
+  }
+  EXPECT_LT(tilt_max, 0.25);
 }
 
 }  // namespace

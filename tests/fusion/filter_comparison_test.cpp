@@ -36,15 +36,16 @@ TEST_P(SimVsMadgwick, HeadingAndTiltAtLeastAsGoodAsMadgwickMarg) {
             << own_heading << " deg; tilt RMS Madgwick " << mad_tilt << " deg, bbx " << own_tilt
             << " deg\n";
   // Simulation 2 (bursts of 150 deg/s): bbx is better on both. Simulation 1 (3 s turns between
-  // rests, gyro scale and cross-axis errors uncalibrated): the turns leave tilt and heading
-  // errors that Madgwick's fast gain (beta 0.1 rad/s) removes within the turn, bbx only once at
-  // rest (rest_min_s, then rest_*_tau_s). Heading is held to Madgwick's figure within 2 %, tilt
-  // only to an absolute bound (issue 13 acceptance 2: tilt not met on Simulation 1; bench/README.md).
+  // rests, gyro scale and cross-axis errors uncalibrated): the turns' gyro errors are removed
+  // while the accelerometer agrees with the estimate (tilt_agree_deg), the rest after each turn
+  // restarts the tilt low-pass; the heading is within 0.5 % of Madgwick's, so both are held to
+  // Madgwick's figure within 2 % there.
   if (std::string(GetParam()) == "simulation_2.json") {
     EXPECT_LE(own_heading, mad_heading);
     EXPECT_LE(own_tilt, mad_tilt);
   } else {
     EXPECT_LE(own_heading, 1.02 * mad_heading);
+    EXPECT_LE(own_tilt, 1.02 * mad_tilt);
   }
   EXPECT_LT(own_heading, 1.0);
   EXPECT_LT(own_tilt, 0.5);

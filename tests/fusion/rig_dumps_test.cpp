@@ -73,15 +73,8 @@ TEST_P(RigDumps, HeadingAndTiltAtLeastAsGoodAsMadgwickMarg) {
   // "At least as good", with 2 % + 0.01 deg of slack so that a regeneration of the dumps (new
   // noise draws, another accelerometer range) does not flip a tie.
   const double heading_bound = 1.02 * mad.heading_deg + 0.01, tilt_bound = 1.02 * mad.tilt_deg + 0.01;
-  // Not met (issue 13 acceptance 2, bench/README.md): simulation_1 (the turns' gyro scale errors,
-  // as on the simulator's Simulation 1), side_impact heading and oblique_impact tilt (22-30 s
-  // windows that start mid-drive: the first-sample e-compass carries the car's acceleration as
-  // a tilt and heading error, which bbx's running-mean start removes more slowly than
-  // Madgwick). Held there to 1.5x Madgwick + 0.2 deg, so a regression still fails.
-  const bool known_heading_gap = name == "simulation_1" || name == "side_impact";
-  const bool known_tilt_gap = name == "simulation_1" || name == "oblique_impact";
-  EXPECT_LE(own.heading_deg, known_heading_gap ? 1.5 * mad.heading_deg + 0.2 : heading_bound);
-  EXPECT_LE(own.tilt_deg, known_tilt_gap ? 1.5 * mad.tilt_deg + 0.2 : tilt_bound);
+  EXPECT_LE(own.heading_deg, heading_bound);
+  EXPECT_LE(own.tilt_deg, tilt_bound);
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue13, RigDumps,

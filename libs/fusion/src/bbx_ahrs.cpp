@@ -54,33 +54,40 @@ void BbxAhrs::initialise(const Eigen::Vector3d& accel, const Eigen::Vector3d& ma
   s.nwu_from_i = Eigen::Quaterniond::Identity();
   s.accel_i_lp1_mps2 = s.i_from_f * accel;
   s.accel_i_lp2_mps2 = s.accel_i_lp1_mps2;
-  s.accel_lp_mps2 = accel;
+  s.accel_i_agree_mps2 = s.accel_i_lp1_mps2;
+  s.still_accel_mps2 = accel;
   s.mag_i_lp_uT = s.i_from_f * mag;
   s.mag_lp_s = 0.0;
   s.initialised = true;
   s.t_s = 0.0;
 }
 
-bool BbxAhrs::update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2) {
+void BbxAhrs::update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2,
+                          BbxAhrsStep& step) {
   const BbxAhrsCoeffs& c = coeffs_;
   auto& s = state_;
-  s.accel_lp_mps2 += c.k_rest_lp * (accel_mps2 - s.accel_lp_mps2);
+  // Still: the gyro below its threshold and the accelerometer near its running mean over the
+  // still interval so far (a low-pass instead would carry the motion before it: after a crash
+  // or a hard stop it took ~1.5 s longer to settle, with the tilt left uncorrected meanwhile).
   const bool still = gyro_rads.squaredNorm() < c.rest_gyro2_rads2 &&
-                     (accel_mps2 - s.accel_lp_mps2).squaredNorm() < c.rest_accel2_mps4;
+                     (s.still_s == 0.0 || (accel_mps2 - s.still_accel_mps2).squaredNorm() < c.rest_accel2_mps4);
+  if (!still || s.still_s == 0.0) s.still_accel_mps2 = accel_mps2;
+  else s.still_accel_mps2 += (c.dt_s / (s.still_s + c.dt_s)) * (accel_mps2 - s.still_accel_mps2);
   s.still_s = still ? s.still_s + c.dt_s : 0.0;
   if (s.still_s < c.p.rest_min_s) {
     s.bias_support_s -= c.k_bias_forget * s.bias_support_s;
-    return false;
+    return;
   }
+  step.at_rest = true;
+  step.rest_started = s.still_s - c.dt_s < c.p.rest_min_s;
   // At rest the gyro measures its bias (plus noise and the earth rate, ~0.004 deg/s): running
   // mean over all supporting rest time, at most rest_bias_tau_s.
   s.bias_support_s += c.dt_s;
   s.gyro_bias_rads += lp_gain(c.dt_s, c.p.rest_bias_tau_s, s.bias_support_s) * (gyro_rads - s.gyro_bias_rads);
   s.gyro_bias_rads = clamp_abs(s.gyro_bias_rads, c.bias_max_rads);
-  return true;
 }
 
-bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest,
+bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, const BbxAhrsStep& step,
                            Eigen::Vector3d& correction_e) {
   const BbxAhrsCoeffs& c = coeffs_;
   const BbxAhrsParams& p = c.p;
@@ -91,8 +98,19 @@ bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest,
   // linear acceleration average to zero; then rotate the filtered "up" onto z (about a
   // horizontal axis only).
   double k = s.t_s >= 0.5 * p.tilt_tau_s ? c.k_tilt : lp_gain(c.dt_s, 0.5 * p.tilt_tau_s, s.t_s);
-  if (at_rest) k = std::max(k, c.k_tilt_rest);
-  s.accel_i_lp1_mps2 += k * (i_from_f_ * accel_mps2 - s.accel_i_lp1_mps2);
+  const Eigen::Vector3d a_i = i_from_f_ * accel_mps2;
+  // Agreement: the angle between the (short) low-passed specific force and the gravity estimate
+  // below tilt_agree_deg, as |a x g|^2 < sin^2 |a|^2 |g|^2 (no root, no division).
+  s.accel_i_agree_mps2 += c.k_agree_lp * (a_i - s.accel_i_agree_mps2);
+  if (s.accel_i_agree_mps2.cross(s.accel_i_lp2_mps2).squaredNorm() <
+      c.sin2_agree * s.accel_i_agree_mps2.squaredNorm() * s.accel_i_lp2_mps2.squaredNorm())
+    k = std::max(k, c.k_tilt_agree);
+  if (step.at_rest) k = std::max(k, c.k_tilt_rest);
+  // A rest begins: the specific force is gravity alone, and its mean over the still interval
+  // replaces what the low-pass remembers of the motion before (the start-up of Madgwick et al.
+  // 2020 in spirit: a fresh, fast convergence where the data allow it, not a slow decay).
+  if (step.rest_started) s.accel_i_lp1_mps2 = s.accel_i_lp2_mps2 = i_from_f_ * s.still_accel_mps2;
+  s.accel_i_lp1_mps2 += k * (a_i - s.accel_i_lp1_mps2);
   s.accel_i_lp2_mps2 += k * (s.accel_i_lp1_mps2 - s.accel_i_lp2_mps2);
   const Eigen::Vector3d a_e = nwu_from_i_ * s.accel_i_lp2_mps2;
   // The rotation taking a_e onto z, about the horizontal axis a_e x z. Within 30 deg of "up"
@@ -117,6 +135,10 @@ bool BbxAhrs::correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest,
   }
   s.nwu_from_i = Eigen::Quaterniond(w, x, y, 0.0) * s.nwu_from_i;
   correction_e += Eigen::Vector3d(2.0 * x, 2.0 * y, 0.0);  // ~ angle * axis
+  // The heading's doubt: the mean tilt step in motion over heading_doubt_s (at rest the tilt
+  // is measured, not doubted: zero input).
+  const Eigen::Vector2d tilt_step = step.at_rest ? Eigen::Vector2d::Zero() : Eigen::Vector2d(2.0 * x, 2.0 * y);
+  s.tilt_doubt_rad += c.k_doubt * (tilt_step - s.tilt_doubt_rad);
   return true;
 }
 
@@ -173,9 +195,13 @@ bool BbxAhrs::correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest,
   if (!accepted) cos_sat = -2.0;
   // Heading error psi = atan2(m_e,y, m_e,x): the horizontal field should point to magnetic
   // north (+x of nwu). Beyond the saturation angle the clamp leaves only its sign.
-  const double step = m_e.x() < cos_sat * h
-                          ? (m_e.y() >= 0.0 ? -max_step : max_step)
-                          : std::clamp(-small_atan2(m_e.y(), m_e.x()) * kh, -max_step, max_step);
+  double step = m_e.x() < cos_sat * h
+                    ? (m_e.y() >= 0.0 ? -max_step : max_step)
+                    : std::clamp(-small_atan2(m_e.y(), m_e.x()) * kh, -max_step, max_step);
+  // In motion: a tilt the accelerometer has just moved (net D over heading_doubt_s) is in doubt,
+  // and with it the field's horizontal direction (by D tan(dip)): the step (gain and rate bound
+  // alike, so the saturation shortcut above holds) times 1 / (1 + (D / heading_doubt_deg)^2).
+  if (!at_rest) step /= 1.0 + c.inv_doubt2 * s.tilt_doubt_rad.squaredNorm();
   // Rz(step) to first order; renormalised at the end of the update.
   s.nwu_from_i = Eigen::Quaterniond(1.0, 0.0, 0.0, 0.5 * step) * s.nwu_from_i;
   // Vertical-axis bias from the accepted field's corrections only.
@@ -192,7 +218,7 @@ BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vecto
     initialise(accel_mps2, mag_uT, use_mag && mag_uT.norm() > 0.0);
   }
   const double dt = coeffs_.dt_s;
-  step.at_rest = update_rest(gyro_rads, accel_mps2);
+  update_rest(gyro_rads, accel_mps2, step);
   // Strapdown integration of the bias-corrected gyro, i_from_f <- i_from_f (x) [1, w dt / 2].
   const Eigen::Vector3d half = (0.5 * dt) * (gyro_rads - s.gyro_bias_rads);
   s.i_from_f = s.i_from_f * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z());
@@ -200,7 +226,7 @@ BbxAhrsStep BbxAhrs::update(const Eigen::Vector3d& gyro_rads, const Eigen::Vecto
   i_from_f_ = s.i_from_f.toRotationMatrix();
   nwu_from_i_ = s.nwu_from_i.toRotationMatrix();
   Eigen::Vector3d correction_e = Eigen::Vector3d::Zero();
-  step.accel_used = correct_tilt(accel_mps2, step.at_rest, correction_e);
+  step.accel_used = correct_tilt(accel_mps2, step, correction_e);
   if (use_mag && mag_uT.squaredNorm() > 0.0) step.mag_used = correct_heading(mag_uT, step.at_rest, correction_e);
   // In motion the corrections' mean rate is the bias error (Mahony2008 (13)): horizontal axes
   // from the tilt, the vertical from an accepted field.

@@ -8,10 +8,12 @@
 // bounded recovery); the equations are written out in docs/fusion.md, not taken from any code.
 //
 //  - tilt: the accelerometer, rotated into the earth frame, is compared with "up"; the estimate
-//    is rotated about a horizontal axis only, at rate (error angle) / tilt_tau_s.
+//    is rotated about a horizontal axis only, at rate (error angle) / tilt_tau_s (faster while
+//    the accelerometer agrees with the estimate to a fraction of a degree).
 //  - heading: the horizontal part of the magnetometer, in the earth frame, is compared with
 //    magnetic north; the estimate is rotated about the vertical only, so the magnetometer never
-//    tilts the attitude.
+//    tilts the attitude. Its step shrinks while the accelerometer has recently moved the tilt (a
+//    tilt error reaches the measured heading, times tan(dip)).
 //  - bias: at rest, the running mean of the gyro over all supporting rest time; in motion, the
 //    integral of the corrections (only the axes each sensor observes: horizontal from the
 //    accelerometer, vertical from the magnetometer).
@@ -43,6 +45,13 @@ struct BbxAhrsParams {
   /// Largest heading correction rate [deg/s], (0, 180]. Bounds what one wrong field can do to
   /// the heading in a given time.
   double heading_max_rate_dps = 2.0;
+  /// Tilt doubt [deg], (0, 90]: the heading step in motion is divided by 1 + (D / this)^2, where
+  /// D is the net tilt correction of the last heading_doubt_s (the accelerometer moving the tilt
+  /// away from the gyro's: a sustained acceleration, or the recovery from one), which reaches the
+  /// measured heading times tan(dip). Smaller: the heading waits for a steadier tilt.
+  double heading_doubt_deg = 3.0;
+  /// Time constant over which D is taken [s], (0.1, 1000].
+  double heading_doubt_s = 10.0;
 
   /// Accelerometer gate [m/s^2], 0 (off) or (0, 1000]: samples with | |a| - g | above this do
   /// not enter the low-pass. Off by default: the low-pass relies on the linear acceleration
@@ -51,6 +60,15 @@ struct BbxAhrsParams {
   double accel_gate_mps2 = 0.0;
   /// Nominal gravity [m/s^2], [9.7, 9.9]: the gate's reference.
   double gravity_mps2 = 9.80665;
+  /// Agreement angle [deg], 0 (off) or (0, 10]: while the accelerometer (low-passed with
+  /// tilt_agree_lp_tau_s [s], (0, 10]) is within this angle of the estimated gravity in frame i,
+  /// the tilt time constant is at most tilt_agree_tau_s [s], (0.01, 1000]. It then holds at most
+  /// this much linear acceleration (g sin angle), so the faster gain can take in no more tilt
+  /// error than the angle, while it removes the gyro's scale and misalignment errors during a
+  /// rotation before they grow.
+  double tilt_agree_deg = 0.2;
+  double tilt_agree_tau_s = 1.0;
+  double tilt_agree_lp_tau_s = 0.3;
 
   /// Time constants of the inclination and heading corrections while at rest [s], (0.01, 1000]
   /// (used when shorter than the running ones). At rest the accelerometer measures gravity
@@ -63,11 +81,11 @@ struct BbxAhrsParams {
 
   /// Rest detection: |gyro| below this [deg/s], (0, 90] ...
   double rest_gyro_dps = 2.0;
-  /// ... and |accel - low-passed accel| below this [m/s^2], (0, 10] (low-pass time constant
-  /// rest_lp_tau_s [s], (0, 10]) ...
+  /// ... and |accel - its mean since the gyro became still| below this [m/s^2], (0, 10] (the
+  /// mean of the still interval, not a low-pass: the motion before it leaves no lag) ...
   double rest_accel_mps2 = 0.5;
-  double rest_lp_tau_s = 0.5;
-  /// ... for at least this long [s], [0, 60]: then the device is at rest.
+  /// ... for at least this long [s], [0, 60]: then the device is at rest. At the start of a
+  /// rest the tilt low-pass restarts from the still interval's mean (gravity alone).
   double rest_min_s = 0.5;
   /// Longest averaging time of the gyro bias at rest [s], (0.01, 1000]. The estimate is the
   /// running mean over the rest time that supports it (bias_support_s: all rests, forgotten
@@ -103,8 +121,13 @@ struct BbxAhrsCoeffs {
   double dt_s = 0.01;
   BbxAhrsParams p;
   // Derived once (per-update divisions and trigonometry are the cost, bench/README.md).
-  double k_tilt = 0.0, k_heading = 0.0, k_mag_lp = 0.0, k_rest_lp = 0.0;  ///< dt / tau
-  double k_tilt_rest = 0.0, k_heading_rest = 0.0;                          ///< dt / tau at rest
+  double k_tilt = 0.0, k_heading = 0.0, k_mag_lp = 0.0;  ///< dt / tau
+  double k_tilt_rest = 0.0, k_heading_rest = 0.0;         ///< dt / tau at rest
+  double k_tilt_agree = 0.0, k_agree_lp = 0.0;            ///< dt / tau while agreeing, its low-pass
+  double sin2_agree = 0.0;  ///< sin^2(tilt_agree_deg), -1 if off
+  double k_doubt = 0.0;     ///< dt / heading_doubt_s
+  /// 1 / (k_doubt heading_doubt_rad)^2: (|D mean step| ...)^2 -> (D / heading_doubt_deg)^2.
+  double inv_doubt2 = 0.0;
   double k_bias_forget = 0.0;                                              ///< dt / bias_forget_s
   /// cos of the heading error beyond which k_heading (k_heading_rest) times the error exceeds
   /// max_heading_step_rad, so only its sign matters; -2 if it never does.
@@ -133,7 +156,13 @@ struct BbxAhrsState {
   /// Specific force in frame i, low-passed twice (critically damped second order).
   Eigen::Vector3d accel_i_lp1_mps2 = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_i_lp2_mps2 = Eigen::Vector3d::Zero();
-  Eigen::Vector3d accel_lp_mps2 = Eigen::Vector3d::Zero();  ///< in F, for rest detection
+  /// Specific force in frame i, low-passed with tilt_agree_lp_tau_s (the agreement test).
+  Eigen::Vector3d accel_i_agree_mps2 = Eigen::Vector3d::Zero();
+  /// Mean of the accelerometer (frame F) over the current still interval (rest detection).
+  Eigen::Vector3d still_accel_mps2 = Eigen::Vector3d::Zero();
+  /// Mean per-update tilt correction in motion (earth x, y rotation vector [rad]) over
+  /// heading_doubt_s: the net tilt movement behind the heading's doubt.
+  Eigen::Vector2d tilt_doubt_rad = Eigen::Vector2d::Zero();
   Eigen::Vector3d mag_i_lp_uT = Eigen::Vector3d::Zero();     ///< field in frame i, low-passed
   double mag_lp_s = 0.0;  ///< time the field has been accepted without a break
   /// Field in frame i averaged over the current rest (running mean) and the time behind it: at
@@ -151,6 +180,7 @@ struct BbxAhrsStep {
   bool accel_used = false;
   bool mag_used = false;
   bool at_rest = false;
+  bool rest_started = false;  ///< this update began a rest (the tilt low-pass restarted)
 };
 
 class BbxAhrs {
@@ -168,9 +198,10 @@ class BbxAhrs {
 
  private:
   void initialise(const Eigen::Vector3d& accel, const Eigen::Vector3d& mag, bool use_mag);
-  bool update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2);
+  // Rest detection and the rest bias; sets step.at_rest and step.rest_started.
+  void update_rest(const Eigen::Vector3d& gyro_rads, const Eigen::Vector3d& accel_mps2, BbxAhrsStep& step);
   // Apply one correction each; add its rotation vector (earth frame) to correction_e.
-  bool correct_tilt(const Eigen::Vector3d& accel_mps2, bool at_rest, Eigen::Vector3d& correction_e);
+  bool correct_tilt(const Eigen::Vector3d& accel_mps2, const BbxAhrsStep& step, Eigen::Vector3d& correction_e);
   bool correct_heading(const Eigen::Vector3d& mag_uT, bool at_rest, Eigen::Vector3d& correction_e);
   // At rest: false (and the field treated as rejected) if it turned in frame i.
   bool field_still_at_rest();
