@@ -77,7 +77,7 @@ struct BbxAhrsParams {
   /// motion left behind (gyro scale and misalignment) are removed in seconds, the averaging of
   /// sensor noise still takes many samples.
   double rest_tilt_tau_s = 0.5;
-  double rest_heading_tau_s = 1.0;
+  double rest_heading_tau_s = 0.5;
 
   /// Rest detection: |gyro| below this [deg/s], (0, 90] ...
   double rest_gyro_dps = 2.0;
