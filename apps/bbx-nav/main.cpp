@@ -16,8 +16,8 @@
 #include <bbx/io/output.hpp>
 #include <bbx/nav/nav_output.hpp>
 #include <bbx/nav/navigate.hpp>
-#include <bbx/parse/damage.hpp>
 #include <bbx/nav/recorded_gravity.hpp>
+#include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/vehicle/mounting.hpp>
 #include <bbx/version.hpp>

@@ -15,8 +15,8 @@
 #include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/parse/imu_csv.hpp>
-#include <bbx/platform/ordered_writer.hpp>
 #include <bbx/platform/prefetcher.hpp>
+#include <bbx/platform/worker_threads.hpp>
 #include <bbx/version.hpp>
 
 namespace bbx::fusion {
@@ -115,7 +115,7 @@ CsvStream fuse_csv_stream(const io::Input& input, parse::ImuCsvReader& reader,
           for (auto& s : block) s = model->apply(s);
         return true;
       },
-      std::min(1u, platform::OrderedWriter::default_workers()), stream_blocks_ahead);
+      std::min(1u, platform::worker_threads()), stream_blocks_ahead);
   CsvStream stream;
   const auto t_s = reader.t_s_column();
   if (!t_s) {  // a bad t_s cell: the rows before it are read, then read() names it

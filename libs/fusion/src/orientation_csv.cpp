@@ -1,6 +1,7 @@
 #include <bbx/fusion/orientation_csv.hpp>
 
 #include <bbx/fusion/fixed_format.hpp>
+#include <bbx/platform/worker_threads.hpp>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
@@ -39,7 +40,7 @@ void append_line(fmt::memory_buffer& buf, const OrientationSample& s) {
 // independent, so the same result always gives the same bytes. One worker: the caller's thread
 // runs the filter meanwhile.
 OrientationCsvWriter::OrientationCsvWriter(std::ostream& out)
-    : writer_(out, std::min(1u, platform::OrderedWriter::default_workers()), 4) {
+    : writer_(out, std::min(1u, platform::worker_threads()), 4) {
   pending_.reserve(chunk_lines);
   writer_.submit([](std::string& text) { text = std::string(orientation_csv_header) + "\n"; });
 }

@@ -10,8 +10,8 @@
 #include <unistd.h>
 
 #include <bbx/platform/huge_pages.hpp>
-#include <bbx/platform/ordered_writer.hpp>
 #include <bbx/platform/trailing_sha256.hpp>
+#include <bbx/platform/worker_threads.hpp>
 
 namespace bbx::io {
 
@@ -65,7 +65,7 @@ ReadBytes read_all(int fd, const std::string& name, std::uint64_t expected, std:
     platform::advise_huge_pages(bytes.data(), bytes.capacity());  // a hint (huge_pages.hpp)
   }
   // The worker needs a buffer that stays put: a file of known size (a pipe's buffer regrows).
-  platform::TrailingSha256 hash(expected > 0 && platform::OrderedWriter::default_workers() > 0);
+  platform::TrailingSha256 hash(expected > 0 && platform::worker_threads() > 0);
   std::size_t used = 0;
   for (;;) {
     if (bytes.size() < used + chunk) {

@@ -19,18 +19,25 @@ void count(Counts& c, Meas m, const UpdateResult& u) {
   (u.accepted ? c.accepted : c.rejected)[m] += 1;
 }
 
-// Vehicle heading psi = azimuth of the body x axis in NED, and its Jacobian with respect to the
-// local attitude error: x_ned = R Exp(dtheta) e_x ~ R e_x - R [e_x]x dtheta.
-struct HeadingJacobian {
-  double heading_rad;
+// Azimuth of a body-frame vector v seen in NED (R v) and its Jacobian with respect to the local
+// attitude error: R Exp(dtheta) v ~ R v - R [v]x dtheta, so H_theta = -grad(azimuth)(R v) R [v]x,
+// grad = (-y, x, 0) / (x^2 + y^2). It keeps the tilt dependence of the azimuth.
+struct Azimuth {
+  double rad;
   Eigen::RowVector3d h_theta;
 };
-HeadingJacobian vehicle_heading(const Nominal& x) {
-  const Mat3 R = x.q.toRotationMatrix();
-  const Vec3 ax = R.col(0);
-  const double h2 = std::max(ax.head<2>().squaredNorm(), 1e-12);
-  const Eigen::RowVector3d grad(-ax.y() / h2, ax.x() / h2, 0.0);
-  return {std::atan2(ax.y(), ax.x()), -grad * R * skew(Vec3::UnitX())};
+Azimuth azimuth_in_ned(const Mat3& R, const Vec3& v_body) {
+  const Vec3 v = R * v_body;
+  const double h2 = std::max(v.head<2>().squaredNorm(), 1e-12);
+  const Eigen::RowVector3d grad(-v.y() / h2, v.x() / h2, 0.0);
+  return {std::atan2(v.y(), v.x()), -grad * R * skew(v_body)};
+}
+
+// Mean of the block's gyro samples minus `bias_rads`.
+Vec3 mean_rate(const Prepared& in, const BlockSummary& blk, const Vec3& bias_rads) {
+  Vec3 w = Vec3::Zero();
+  for (std::size_t i = blk.first; i <= blk.last; ++i) w += in.gyro[i];
+  return w / static_cast<double>(blk.last - blk.first + 1) - bias_rads;
 }
 
 // An absolute heading has been measured (magnetometer or GPS course) since the start.
@@ -42,13 +49,11 @@ bool heading_observed(const Counts& c) { return c.accepted[m_mag_heading] + c.ac
 bool course_align_update(const Prepared& in, const NavParams& prm, const BlockSummary& blk, double speed_mps,
                          double course_rad, Nominal& x, Cov& P, Counts& c) {
   if (blk.pulse_hold || speed_mps < prm.course_align_min_speed_mps) return false;
-  double yaw_rate = 0.0;
-  for (std::size_t i = blk.first; i <= blk.last; ++i) yaw_rate += in.gyro[i].z() - x.bg.z();
-  yaw_rate /= static_cast<double>(blk.last - blk.first + 1);
-  if (std::abs(yaw_rate) > prm.course_align_max_yaw_rate_rads) return false;  // slip grows in a turn
+  if (std::abs(mean_rate(in, blk, x.bg).z()) > prm.course_align_max_yaw_rate_rads) return false;  // slip grows in a turn
+  const Mat3 R = x.q.toRotationMatrix();
+  const Azimuth heading = azimuth_in_ned(R, Vec3::UnitX());  // the vehicle's heading
   Jacobian<1> H = Jacobian<1>::Zero();
-  const HeadingJacobian hj = vehicle_heading(x);
-  H.block<1, 3>(0, ia) = hj.h_theta;
+  H.block<1, 3>(0, ia) = heading.h_theta;
   const double var = (H * P * H.transpose())(0, 0);
   if (heading_observed(c) && var <= std::pow(prm.course_align_heading_sigma_deg * rad, 2)) return false;
   // What was integrated with the unknown heading is forgotten first: the heading (a rotation about
@@ -56,13 +61,13 @@ bool course_align_update(const Prepared& in, const NavParams& prm, const BlockSu
   // integrates to over a GPS correlation time) are given back their prior uncertainty, so that
   // the course and this epoch's GPS position and velocity set them (a coarse in-motion alignment,
   // Groves2013 sec. 14.2.3).
-  const Vec3 up_body = x.q.toRotationMatrix().transpose().col(2);
+  const Vec3 up_body = R.transpose().col(2);
   const double sh = prm.initial_heading_sigma_deg * rad;
   P.block<3, 3>(ia, ia) += sh * sh * up_body * up_body.transpose();
   P.block<3, 3>(iv, iv) += Mat3::Identity() * speed_mps * speed_mps;
   P.block<3, 3>(ip, ip) += Mat3::Identity() * std::pow(speed_mps * prm.gps_error_correlation_s, 2);
   const double s = std::hypot(prm.course_align_sigma_deg * rad, prm.gps_velocity_sigma_mps / speed_mps);
-  Eigen::Matrix<double, 1, 1> r(wrap_pi(course_rad - hj.heading_rad));
+  Eigen::Matrix<double, 1, 1> r(wrap_pi(course_rad - heading.rad));
   count<1>(c, m_course_align, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(s * s), 1e9));
   return true;
 }
@@ -150,13 +155,10 @@ void rest_updates(const Prepared& in, const NavParams& prm, const BlockSummary& 
     const double s2 = prm.zupt_sigma_mps * prm.zupt_sigma_mps;
     count<3>(c, m_zupt, kalman_update<3>(x, P, r, H, Mat3::Identity() * s2, 1e9));
   }
-  Vec3 w = Vec3::Zero();
-  for (std::size_t i = blk.first; i <= blk.last; ++i) w += in.gyro[i];
-  w /= static_cast<double>(blk.last - blk.first + 1);
   const Vec3 earth_body = x.q.toRotationMatrix().transpose() * in.earth.rate_ned_rads;
   Jacobian<3> H = Jacobian<3>::Zero();
   H.block<3, 3>(0, ibg) = Mat3::Identity();
-  const Vec3 r = w - earth_body - x.bg;
+  const Vec3 r = mean_rate(in, blk, x.bg) - earth_body;
   const double s2 = prm.zaru_sigma_rads * prm.zaru_sigma_rads;
   count<3>(c, m_zaru, kalman_update<3>(x, P, r, H, Mat3::Identity() * s2, 1e9));
 }
@@ -167,13 +169,10 @@ void nhc_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
   // Before any absolute heading the constraint would tie the velocity to an unknown heading, and
   // the GPS velocity that could correct it would then fail its gate.
   if (blk.pulse_hold || x.v.norm() < prm.nhc_min_speed_mps || !heading_observed(c)) return;
-  Vec3 f = Vec3::Zero(), w = Vec3::Zero();
-  for (std::size_t i = blk.first; i <= blk.last; ++i) {
-    f += in.accel[i] - x.ba;
-    w += in.gyro[i] - x.bg;
-  }
+  Vec3 f = Vec3::Zero();
+  for (std::size_t i = blk.first; i <= blk.last; ++i) f += in.accel[i] - x.ba;
   const double n = static_cast<double>(blk.last - blk.first + 1);
-  if (std::abs(f.y() / n) > prm.nhc_max_lateral_accel_mps2 || std::abs(w.z() / n) > prm.nhc_max_yaw_rate_rads) {
+  if (std::abs(f.y() / n) > prm.nhc_max_lateral_accel_mps2 || std::abs(mean_rate(in, blk, x.bg).z()) > prm.nhc_max_yaw_rate_rads) {
     c.rejected[m_nhc] += 1;
     return;
   }
@@ -211,13 +210,12 @@ void mag_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
     return;
   }
   // Residual: azimuth of the reference horizontal field minus that of the measured field rotated
-  // into NED. ref = R Exp(dtheta) m ~ m_ned - R [m]x dtheta, so H = -grad(azimuth)(m_ned) R [m]x:
-  // it carries the tilt dependence of the tilt-compensated heading as well (docs/nav.md).
-  const double psi_err = wrap_pi(std::atan2(ref.y(), ref.x()) - std::atan2(m_ned.y(), m_ned.x()));
-  const double h2 = m_ned.head<2>().squaredNorm();
-  const Eigen::RowVector3d grad(-m_ned.y() / h2, m_ned.x() / h2, 0.0);
+  // into NED (azimuth_in_ned: the tilt dependence of the tilt-compensated heading is in H too,
+  // docs/nav.md).
+  const Azimuth measured = azimuth_in_ned(R, m);
+  const double psi_err = wrap_pi(std::atan2(ref.y(), ref.x()) - measured.rad);
   Jacobian<1> H = Jacobian<1>::Zero();
-  H.block<1, 3>(0, ia) = -grad * R * skew(m);
+  H.block<1, 3>(0, ia) = measured.h_theta;
   const double s = prm.mag_heading_sigma_deg * rad;
   Eigen::Matrix<double, 1, 1> r(psi_err);
   count<1>(c, m_mag_heading, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(s * s), 16.0));

@@ -11,8 +11,7 @@ std::optional<double> recorded_gravity_mps2(const parse::ParseResult& dump) {
   try {
     const double g = std::stod(*text);
     if (g > 9.7 && g < 9.9) return g;
-  } catch (const std::exception&) {
-    return std::nullopt;
+  } catch (const std::exception&) {  // not a number: as absent
   }
   return std::nullopt;
 }

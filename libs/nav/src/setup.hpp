@@ -30,7 +30,7 @@ struct Setup {
 [[nodiscard]] Setup prepare(const NavInput& input, const NavParams& params);
 /// Gyro and accel read at t + delay (imu_delay.hpp), by linear interpolation between samples.
 void compensate_filter_delay(Prepared& p, const ImuFilterDelay& delay);
-/// White-noise densities from the rests (rest_noise.cpp); sets p's densities and returns the
+/// White-noise densities from the rests (sensor_time_noise.cpp); sets p's densities and returns the
 /// source text.
 std::string measure_noise(Prepared& p, const NavParams& params);
 /// Initial attitude (accel tilt + mag or GPS-course heading), velocity, position and P0 (init.cpp).

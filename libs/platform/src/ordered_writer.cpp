@@ -96,11 +96,6 @@ struct OrderedWriter::Shared {
   }
 };
 
-unsigned OrderedWriter::default_workers() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n <= 1 ? 0u : std::min(n, 2u);
-}
-
 OrderedWriter::OrderedWriter(std::ostream& out, unsigned workers, std::size_t max_pending)
     : shared_(std::make_unique<Shared>(out, max_pending)) {
   for (unsigned i = 0; i < workers; ++i) shared_->threads.emplace_back([s = shared_.get()] { s->work(); });

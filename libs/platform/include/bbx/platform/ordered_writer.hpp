@@ -10,6 +10,8 @@
 #include <ostream>
 #include <string>
 
+#include <bbx/platform/worker_threads.hpp>
+
 namespace bbx::platform {
 
 class OrderedWriter {
@@ -19,7 +21,7 @@ class OrderedWriter {
 
   /// `workers` threads format (0: on the caller's thread, no thread started); at most
   /// `max_pending` submitted chunks (>= 1) wait or are being formatted, which bounds memory.
-  explicit OrderedWriter(std::ostream& out, unsigned workers = default_workers(),
+  explicit OrderedWriter(std::ostream& out, unsigned workers = worker_threads(),
                          std::size_t max_pending = 8);
   OrderedWriter(const OrderedWriter&) = delete;
   OrderedWriter& operator=(const OrderedWriter&) = delete;
@@ -32,9 +34,6 @@ class OrderedWriter {
   /// Waits until every chunk is written, stops the workers and rethrows the first exception of
   /// a formatter. Check the stream's state afterwards. Idempotent.
   void finish();
-
-  /// Threads worth starting on this machine: hardware threads, at most 2, 0 on a single core.
-  [[nodiscard]] static unsigned default_workers();
 
  private:
   struct Shared;
