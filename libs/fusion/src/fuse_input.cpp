@@ -40,9 +40,23 @@ ojson vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 // bbx provenance: a dump, or an imu.csv written by bbx-parse (header on line 1, provenance in
 // parse-report.json): bbx-parse's own full header, whose sram_address and line columns no
 // foreign logger writes.
+// Line 1 of the file's head without its line end; complete = false when the head ends first.
+struct FirstLine {
+  std::string_view text;
+  bool complete = false;
+};
+
+FirstLine first_line(std::string_view head) {
+  const std::size_t end = head.find('\n');
+  if (end == std::string_view::npos) return {head, false};
+  std::string_view line = head.substr(0, end);
+  if (line.ends_with('\r')) line.remove_suffix(1);
+  return {line, true};
+}
+
 bool has_bbx_provenance(std::string_view head, bool is_dump) {
   if (is_dump) return true;
-  const std::string_view header = head.substr(0, head.find('\n'));
+  const std::string_view header = first_line(head).text;
   return header.starts_with("index,t_s,ax_mps2,") && header.ends_with(",flags,sram_address,line");
 }
 
@@ -203,10 +217,8 @@ FuseInputResult fuse_source(const Source& source, const io::Input* calibration_f
   if (stream) {
     rows = &csv.emplace(whole, source.file).open(true);
     // The header the file was classified by (and its provenance judged) is the one fused.
-    const std::size_t end = source.head.find('\n');
-    std::string_view line = source.head.substr(0, end);
-    if (end != std::string_view::npos && line.ends_with('\r')) line.remove_suffix(1);
-    if (end != std::string_view::npos ? rows->header() != line : !rows->header().starts_with(line))
+    const auto line = first_line(source.head);
+    if (line.complete ? rows->header() != line.text : !rows->header().starts_with(line.text))
       throw Failure(ExitCode::unreadable, name + ": changed while it was read: the header differs from "
                                                  "the one read when it was opened; nothing processed");
     check_columns(name, rows->has(), marg);
