@@ -27,8 +27,8 @@ cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j "$jobs" -LE "e2e|browser|montecarlo"
 # Left out sanitized: browser (Chromium time; bbx-report runs sanitized in report.setup and
-# .deterministic) and montecarlo (16 seeds x 5 drives of the navigator the sanitized nav tests
-# run: 227 s under ASan against 15 s in the release run above, which checks it).
+# .deterministic) and montecarlo (16 drives x 5 scenarios through the navigator the sanitized nav
+# tests run: minutes under ASan against 12 s in the release run above, which checks it).
 
 echo "== fuzz every reader for ${BBX_FUZZ_SECONDS:-90} s"
 bash fuzz/run.sh "${BBX_FUZZ_SECONDS:-90}" "$PWD/build/fuzz"

@@ -43,7 +43,8 @@ TEST_P(Drives, AccuracyAgainstTruth) {
   // stay below the 95 % point of chi2(3) (7.815) at least 95 % of the time.
   // The lower bound is printed, not asserted: the measurement noises are hardware priors, 2-15x
   // this simulator's, and one drive's error is nearly one draw, not one per second (the
-  // Monte-Carlo over seeds, noise_adapt_test.cpp, label montecarlo; docs/nav.md "Measured").
+  // Monte-Carlo over drives drawn from the priors, consistency_test.cpp, label montecarlo;
+  // docs/nav.md "Measured").
   const double k_indep = std::max(1.0, std::floor(s.window_s));
   const double nees_hi = navtest::chi2_quantile(3.0 * k_indep, 1.959964) / k_indep;
   const double nees_lo = navtest::chi2_quantile(3.0 * k_indep, -1.959964) / k_indep;

@@ -1,6 +1,5 @@
 // Measurement noise from the innovations (NavParams::noise_adapt_passes, docs/nav.md
-// "Measurement noise from the innovations") against the simulator's known noise levels, and the
-// attitude NEES over noise seeds with the priors and with the estimated noises.
+// "Measurement noise from the innovations") against the simulator's known noise levels.
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -60,38 +59,5 @@ TEST_P(NoiseAdapt, EstimatesTheSimulatorsNoises) {
 INSTANTIATE_TEST_SUITE_P(Nav, NoiseAdapt,
                          ::testing::Values("nav_launch_0_100", "nav_hard_braking", "nav_roundabout",
                                            "nav_hill_climb", "nav_gps_outage_turn"));
-
-// Monte-Carlo over noise seeds (ctest label montecarlo: 16 seeds x 5 drives x 2 configurations, ~12 s).
-// One drive's attitude error is correlated over the whole drive (a tilt / accelerometer-bias
-// combination that stays for tens of seconds), so its time-averaged NEES is nearly one draw, not
-// one sample per second; the mean over seeds is the consistency figure. Asserted: the priors'
-// sigmas do not understate the errors (seed mean below the upper 95 % point of chi2(3 S) / S).
-// Printed: the lower bound and the same with the estimated noises (docs/nav.md "Measured").
-TEST(NavSlow, AttitudeNeesOverSeeds) {
-  constexpr int seeds = 16;
-  const double hi = navtest::chi2_quantile(3.0 * seeds, 1.959964) / seeds;
-  const double lo = navtest::chi2_quantile(3.0 * seeds, -1.959964) / seeds;
-  std::cout << "bounds for the mean of " << seeds << " seeds: " << lo << " .. " << hi << "\n";
-  for (const char* name : {"nav_launch_0_100", "nav_hard_braking", "nav_roundabout", "nav_hill_climb", "nav_gps_outage_turn"}) {
-    double prior_sum = 0, adapted_sum = 0, prior_min = 1e9, prior_max = 0, adapted_min = 1e9, adapted_max = 0;
-    for (int k = 0; k < seeds; ++k) {
-      const auto d = navtest::simulate_drive(name, 1000 + static_cast<std::uint64_t>(k));
-      auto params = navtest::sim_params();
-      const double prior = navtest::compare(d, bbx::nav::navigate(navtest::nav_input(d), params).smoothed).nees_mean;
-      params.noise_adapt_passes = 3;
-      const double adapted = navtest::compare(d, bbx::nav::navigate(navtest::nav_input(d), params).smoothed).nees_mean;
-      prior_sum += prior;
-      adapted_sum += adapted;
-      prior_min = std::min(prior_min, prior);
-      prior_max = std::max(prior_max, prior);
-      adapted_min = std::min(adapted_min, adapted);
-      adapted_max = std::max(adapted_max, adapted);
-    }
-    std::cout << name << ": NEES priors mean " << prior_sum / seeds << " (runs " << prior_min << " .. " << prior_max
-              << "), estimated noises mean " << adapted_sum / seeds << " (runs " << adapted_min << " .. " << adapted_max
-              << ")\n";
-    EXPECT_LE(prior_sum / seeds, hi) << name;
-  }
-}
 
 }  // namespace

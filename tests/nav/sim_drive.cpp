@@ -110,9 +110,17 @@ bbx::calib::Calibration true_calibration(const bbx::sim::DeviceErrors& e) {
   return c;
 }
 
+bbx::sim::Scenario load_drive_scenario(const std::string& name) {
+  return bbx::sim::load_scenario_file(std::string(BBX_TESTDATA_DIR) + "/scenarios/" + name + ".json");
+}
+
 Drive simulate_drive(const std::string& name, std::uint64_t seed) {
+  return simulate_scenario(load_drive_scenario(name), seed);
+}
+
+Drive simulate_scenario(bbx::sim::Scenario scenario, std::uint64_t seed) {
   Drive d;
-  d.scenario = bbx::sim::load_scenario_file(std::string(BBX_TESTDATA_DIR) + "/scenarios/" + name + ".json");
+  d.scenario = std::move(scenario);
   d.sim = bbx::sim::simulate(d.scenario, seed == 0 ? d.scenario.seed : seed);
   d.calibrated = bbx::calib::apply_calibration(true_calibration(d.sim.errors), d.sim.samples);
   d.gps = firmware1_gps(d.sim, d.scenario);

@@ -23,9 +23,15 @@ struct Drive {
 /// The calibration that removes the simulator's true errors (gyro bias, accel offset and matrix,
 /// hard and soft iron; the gyro scale / misalignment stays, as bbx::calib leaves it).
 bbx::calib::Calibration true_calibration(const bbx::sim::DeviceErrors& e);
-/// name: file in testdata/scenarios. earth_rotation off: libs/sim does not model it.
+/// name: file in testdata/scenarios (without .json).
+bbx::sim::Scenario load_drive_scenario(const std::string& name);
+/// load_drive_scenario + simulate_scenario. seed 0: the scenario's own noise seed.
 Drive simulate_drive(const std::string& name, std::uint64_t seed = 0);
+/// The scenario through the offline simulator, calibrated with true_calibration, GPS as firmware 1
+/// stores it.
+Drive simulate_scenario(bbx::sim::Scenario scenario, std::uint64_t seed = 0);
 std::vector<bbx::nav::GpsFix> firmware1_gps(const bbx::sim::SimResult& sim, const bbx::sim::Scenario& s);
+/// The defaults with earth_rotation off: libs/sim does not model the Earth rate.
 bbx::nav::NavParams sim_params();
 /// The navigator's input for a drive: samples, fixes, mounting, the scenario's gravity and the
 /// DLPF delays of its sensor configuration (register-map table, imu_delay.hpp).
