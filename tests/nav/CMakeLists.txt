@@ -8,7 +8,7 @@ gtest_discover_tests(bbx_nav_tests PROPERTIES LABELS nav DISCOVERY_TIMEOUT 60)
 
 # Against the simulator's truth (needs libs/sim, libs/calib for the calibration, libs/fusion for
 # Madgwick's figures beside).
-add_executable(bbx_nav_sim_tests sim_drive.cpp drives_test.cpp noise_adapt_test.cpp crash_dumps_test.cpp rig_dumps_test.cpp prior_draw.cpp consistency_test.cpp)
+add_executable(bbx_nav_sim_tests sim_drive.cpp drives_test.cpp noise_adapt_test.cpp crash_dumps_test.cpp rig_dumps_test.cpp prior_draw.cpp consistency_test.cpp smooth_drive_test.cpp)
 target_link_libraries(bbx_nav_sim_tests PRIVATE bbx::nav bbx::sim bbx::calib bbx::fusion fmt::fmt GTest::gtest_main)
 target_compile_definitions(bbx_nav_sim_tests PRIVATE BBX_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../testdata")
 bbx_target_warnings(bbx_nav_sim_tests)

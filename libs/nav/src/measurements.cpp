@@ -81,6 +81,28 @@ bool course_align_update(const Prepared& in, const NavParams& prm, const BlockSu
   return true;
 }
 
+// Divergence reset (NavParams::gps_reset_rejections): what the GPS corrects gets back a wide
+// uncertainty, as process noise of this node (added_noise: the smoother's P_k|k-1 holds it too).
+// A filter that held the speed at zero through a smooth launch took the acceleration for tilt and
+// accelerometer bias (a / g: 11 deg at 0.2 g), so those are opened as well as velocity and
+// position; velocity and position by this epoch's innovations (GPS speed and course when there).
+Cov divergence_reset_noise(const NavParams& prm, const GpsFix& f, const Nominal& x, const Mat3& R,
+                           const Eigen::Vector2d& position_innovation_m) {
+  double dv2 = std::pow(prm.initial_velocity_sigma_mps, 2);
+  if (f.speed_mps && f.course_deg) {
+    const double crs = *f.course_deg * rad;
+    dv2 += (Eigen::Vector2d(std::cos(crs), std::sin(crs)) * *f.speed_mps - x.v.head<2>()).squaredNorm();
+  }
+  const double st = prm.gps_reset_tilt_sigma_deg * rad, sh = prm.initial_heading_sigma_deg * rad;
+  const Vec3 up_body = R.transpose().col(2);
+  Cov added = Cov::Zero();
+  added.block<3, 3>(ia, ia) = st * st * (Mat3::Identity() - up_body * up_body.transpose()) + sh * sh * up_body * up_body.transpose();
+  added.block<3, 3>(iv, iv) = Mat3::Identity() * dv2;
+  added.block<3, 3>(ip, ip) = Mat3::Identity() * position_innovation_m.squaredNorm();
+  added.block<3, 3>(iba, iba) = Mat3::Identity() * std::pow(prm.initial_accel_bias_sigma_mps2, 2);
+  return added;
+}
+
 // GPS epochs whose epoch time is in (t_prev, t_node]: the state is extrapolated back to the
 // epoch with the node's velocity / acceleration (first order; the gap is < one block).
 void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& blk,
@@ -103,7 +125,8 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
     // with the wrong heading would fail the gates from then on (and never recover).
     const bool aligned = f.speed_mps && f.course_deg &&
                          course_align_update(in, prm, blk, *f.speed_mps, *f.course_deg * rad, x, P, c, added_noise);
-    const double gate = aligned ? 1e9 : prm.gps_gate_chi2;
+    double gate = aligned ? 1e9 : prm.gps_gate_chi2;
+    bool reset = false;
     // With the Gauss-Markov receiver error in the state (gps_error_correlation_s > 0) only the
     // uncorrelated part is measurement noise; without it, the whole HDOP x UERE.
     const bool gm = prm.gps_error_correlation_s > 0.0;
@@ -117,7 +140,21 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
       H.block<2, 2>(0, igps) = Eigen::Matrix2d::Identity();
       H.block<2, 1>(0, itime) = x.v.head<2>();
       const Eigen::Vector2d r = e.ned_m->head<2>() - (x.p - x.v * dt + x.gps_err).head<2>();
-      count<2>(c, m_gps_position, kalman_update<2>(x, P, r, H, Eigen::Matrix2d::Identity() * sh * sh, gate));
+      const Eigen::Matrix2d Rm = Eigen::Matrix2d::Identity() * sh * sh;
+      UpdateResult u = kalman_update<2>(x, P, r, H, Rm, gate);
+      c.gps_position_rejected_run = u.accepted ? 0 : c.gps_position_rejected_run + 1;
+      if (prm.gps_reset_rejections > 0 && c.gps_position_rejected_run >= static_cast<std::size_t>(prm.gps_reset_rejections)) {
+        const Cov added = divergence_reset_noise(prm, f, x, x.q.toRotationMatrix(), r);
+        P += added;
+        added_noise += added;
+        gate = 1e9;  // this epoch's velocity too
+        reset = true;
+        u = kalman_update<2>(x, P, r, H, Rm, gate);  // x is unchanged by the rejected update
+        c.gps_position_rejected_run = 0;
+        c.accepted[m_gps_reset] += 1;
+        c.gps_reset_t_s.push_back(e.t_epoch_s);
+      }
+      count<2>(c, m_gps_position, u);
     }
     {  // altitude (stored from an earlier epoch by firmware 1: gps_altitude_lag_s)
       const double dta = epoch_gap() + (f.epoch_coherent ? 0.0 : prm.gps_altitude_lag_s);
@@ -129,7 +166,7 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
       H(0, igps + 2) = 1.0;
       H(0, itime) = x.v.z();
       Eigen::Matrix<double, 1, 1> r(e.ned_m->z() - (x.p.z() - x.v.z() * dta + x.gps_err.z()));
-      count<1>(c, m_gps_altitude, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(sv * sv), prm.gps_gate_chi2));
+      count<1>(c, m_gps_altitude, kalman_update<1>(x, P, r, H, Eigen::Matrix<double, 1, 1>(sv * sv), reset ? 1e9 : prm.gps_gate_chi2));
     }
     if (f.speed_mps && f.course_deg) {  // horizontal velocity from speed and course
       // Noise along the track (the speed's) and across it (speed x the course's), independent:
@@ -161,7 +198,7 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
   }
 }
 
-// Rest: every sample's bias-corrected rate small and |f| steady.
+// Rest: every sample's bias-corrected rate small and |f| steady, no GPS fix near reporting motion.
 bool detect_rest(const Prepared& in, const NavParams& prm, const BlockSummary& blk, const Nominal& x,
                  const Cov& P) {
   if (blk.pulse_hold) return false;
@@ -170,7 +207,7 @@ bool detect_rest(const Prepared& in, const NavParams& prm, const BlockSummary& b
   double sum = 0.0, sum2 = 0.0;
   const double n = static_cast<double>(blk.last - blk.first + 1);
   for (std::size_t i = blk.first; i <= blk.last; ++i) {
-    if ((in.gyro[i] - x.bg).norm() > prm.rest_gyro_rads) return false;
+    if (in.gps_moving[i] || (in.gyro[i] - x.bg).norm() > prm.rest_gyro_rads) return false;
     const double a = (in.accel[i] - x.ba).norm();
     sum += a;
     sum2 += a * a;

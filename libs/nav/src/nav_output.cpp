@@ -88,7 +88,7 @@ nlohmann::json params_json(const NavParams& p) {
   BBX_NAV_P(initial_velocity_sigma_mps); BBX_NAV_P(initial_gyro_bias_sigma_rads); BBX_NAV_P(initial_accel_bias_sigma_mps2);
   BBX_NAV_P(init_window_s); BBX_NAV_P(gps_uere_m); BBX_NAV_P(gps_min_position_sigma_m);
   BBX_NAV_P(gps_error_correlation_s); BBX_NAV_P(gps_white_sigma_m);
-  BBX_NAV_P(gps_velocity_sigma_mps); BBX_NAV_P(gps_velocity_cross_sigma_mps); BBX_NAV_P(gps_min_satellites); BBX_NAV_P(gps_max_hdop); BBX_NAV_P(gps_gate_chi2);
+  BBX_NAV_P(gps_velocity_sigma_mps); BBX_NAV_P(gps_velocity_cross_sigma_mps); BBX_NAV_P(gps_min_satellites); BBX_NAV_P(gps_max_hdop); BBX_NAV_P(gps_gate_chi2); BBX_NAV_P(gps_reset_rejections); BBX_NAV_P(gps_reset_tilt_sigma_deg);
   BBX_NAV_P(gps_altitude_lag_s); BBX_NAV_P(course_align_heading_sigma_deg);
   BBX_NAV_P(course_align_min_speed_mps); BBX_NAV_P(course_align_sigma_deg); BBX_NAV_P(course_align_max_yaw_rate_rads); BBX_NAV_P(use_magnetometer); BBX_NAV_P(mag_heading_sigma_deg);
   BBX_NAV_P(declination_sigma_deg); BBX_NAV_P(gps_time_offset_sigma_s); BBX_NAV_P(mag_field_tolerance); BBX_NAV_P(mag_dip_tolerance_deg); BBX_NAV_P(rest_gyro_rads);

@@ -15,12 +15,12 @@ namespace bbx::nav::detail {
 
 enum Meas : int {
   m_gps_position, m_gps_altitude, m_gps_velocity, m_gps_invalid, m_mag_heading, m_zupt, m_zaru,
-  m_nhc, m_course_align, m_gps_velocity_cross, m_count
+  m_nhc, m_course_align, m_gps_velocity_cross, m_gps_reset, m_count
 };
 inline constexpr std::array<const char*, m_count> meas_names{
     "gps_position", "gps_altitude", "gps_velocity", "gps_fix_quality", "mag_heading",
     "zero_velocity", "zero_rate", "non_holonomic", "gps_course_heading",
-    "gps_velocity_cross_track"};
+    "gps_velocity_cross_track", "gps_divergence_reset"};
 
 struct GpsEpoch {
   double t_epoch_s = 0.0;
@@ -33,6 +33,8 @@ struct Prepared {
   std::vector<std::uint32_t> index;
   std::vector<Vec3> gyro, accel, mag;  ///< body frame, calibrated
   std::vector<std::uint8_t> clipped, pulse, mag_bad;
+  /// 1 where a valid GPS fix within 1 s reports more than rest_max_speed_mps: never a rest.
+  std::vector<std::uint8_t> gps_moving;
   Earth earth;
   std::vector<GpsEpoch> gps;  ///< sorted by t_epoch_s
   std::optional<Vec3> field_ned_uT;  ///< reference field (true-north NED) for the mag gates
@@ -81,6 +83,9 @@ struct Counts {
   /// accepted updates of each type (the covariance matching of noise_adapt.cpp).
   std::array<double, m_count> nis{};
   std::array<std::size_t, m_count> dof{};
+  /// Consecutive valid fixes whose position failed the gate (NavParams::gps_reset_rejections).
+  std::size_t gps_position_rejected_run = 0;
+  std::vector<double> gps_reset_t_s;  ///< epoch times of the divergence resets
 };
 
 /// Initial measurement noise sigmas from the parameters (noise_adapt.cpp).

@@ -46,10 +46,6 @@ std::string measure_noise(Prepared& p, const NavParams& prm) {
   if (!prm.noise_from_rests) return "parameters (noise_from_rests off)";
   const auto bs = static_cast<std::size_t>(prm.block_samples);
   const std::size_t n = p.t_s.size();
-  std::vector<std::pair<double, double>> moving;  // GPS-moving time spans
-  for (const auto& e : p.gps)
-    if (e.fix.valid && e.fix.speed_mps && *e.fix.speed_mps > prm.rest_max_speed_mps)
-      moving.emplace_back(e.t_epoch_s - 1.0, e.t_epoch_s + 1.0);
   const double tau = static_cast<double>(bs) * (p.t_s.back() - p.t_s.front()) / static_cast<double>(n - 1);
   std::vector<double> d2_g, d2_a;
   std::size_t pairs = 0;
@@ -61,7 +57,7 @@ std::string measure_noise(Prepared& p, const NavParams& prm) {
     double s1 = 0.0, s2 = 0.0;
     bool quiet = true;
     for (std::size_t i = first; i <= last && quiet; ++i) {
-      quiet = p.pulse[i] == 0;
+      quiet = p.pulse[i] == 0 && p.gps_moving[i] == 0;
       mg += p.gyro[i];
       ma += p.accel[i];
       const double f = p.accel[i].norm();
@@ -74,8 +70,6 @@ std::string measure_noise(Prepared& p, const NavParams& prm) {
     if (quiet) {
       for (std::size_t i = first; i <= last && quiet; ++i) quiet = (p.gyro[i] - mg).norm() <= prm.rest_gyro_rads;
       quiet = quiet && std::sqrt(std::max(0.0, s2 / k - (s1 / k) * (s1 / k))) <= prm.rest_accel_std_mps2;
-      const double t0 = p.t_s[first], t1 = p.t_s[last];
-      quiet = quiet && std::none_of(moving.begin(), moving.end(), [&](const auto& m) { return t1 >= m.first && t0 <= m.second; });
     }
     if (quiet && have_prev && (mg - prev_g).norm() <= prm.rest_gyro_rads) {
       for (int a = 0; a < 3; ++a) {

@@ -58,6 +58,17 @@ void gps_error_sigmas(Prepared& p, const NavParams& prm) {
   p.gps_error_sigma_v_m = std::max(prm.gps_min_position_sigma_m, median(v) * prm.gps_uere_m);
 }
 
+// Prepared::gps_moving: the samples within 1 s of a valid fix reporting more than
+// rest_max_speed_mps (the rest tests of the noise measurement and of the filter).
+void mark_gps_moving(Prepared& p, const NavParams& prm) {
+  p.gps_moving.assign(p.t_s.size(), 0);
+  for (const auto& e : p.gps) {
+    if (!e.fix.valid || !e.fix.speed_mps || *e.fix.speed_mps <= prm.rest_max_speed_mps) continue;
+    auto i = std::lower_bound(p.t_s.begin(), p.t_s.end(), e.t_epoch_s - 1.0);
+    for (; i != p.t_s.end() && *i <= e.t_epoch_s + 1.0; ++i) p.gps_moving[static_cast<std::size_t>(i - p.t_s.begin())] = 1;
+  }
+}
+
 }  // namespace
 
 Setup prepare(const NavInput& input, const NavParams& prm) {
@@ -152,6 +163,7 @@ Setup prepare(const NavInput& input, const NavParams& prm) {
     if (span > 0) s.gps_rate_hz = static_cast<double>(p.gps.size() - 1) / span;
   }
   gps_error_sigmas(p, prm);
+  mark_gps_moving(p, prm);
   p.noise_sigma = prior_noise_sigmas(prm);
   s.noise_source = measure_noise(p, prm);
   initial_state(s, prm);

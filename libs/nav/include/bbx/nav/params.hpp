@@ -65,6 +65,15 @@ struct NavParams {
   int gps_min_satellites = 4;
   double gps_max_hdop = 10.0;
   double gps_gate_chi2 = 25.0;          ///< reject innovations above this Mahalanobis^2
+  /// Divergence reset: after this many consecutive valid fixes whose horizontal position failed the
+  /// gate (0 = never; 0..100), the filter, not the receiver, is taken to be wrong: attitude,
+  /// velocity, position and accelerometer bias get back a wide uncertainty (tilt
+  /// `gps_reset_tilt_sigma_deg`, heading initial_heading_sigma_deg, velocity and position the
+  /// epoch's innovations) and that epoch's GPS is applied ungated. Reported in the counts
+  /// ("gps_divergence_reset") and the warnings with its time. Without it a filter that went wrong
+  /// (a smooth launch taken for rest) rejects every later fix and its sigmas stay small.
+  int gps_reset_rejections = 3;
+  double gps_reset_tilt_sigma_deg = 10.0;  ///< 0.1..90
   /// Firmware 1 stores the RMC of epoch k with the GGA (altitude) of epoch k-1: altitude lag, s.
   double gps_altitude_lag_s = 1.0;
   /// Heading from the GPS course until an absolute heading was measured (no magnetometer, or none
@@ -96,8 +105,9 @@ struct NavParams {
   // Rest: zero velocity (ZUPT) and zero angular rate (ZARU).
   double rest_gyro_rads = 0.02;          ///< max |bias-corrected rate| of every sample in the block
   double rest_accel_std_mps2 = 0.08;     ///< max std of |f| over the block
-  /// Rest also needs the estimated speed below this or below 3 sigma of the velocity (a smooth
-  /// road at constant speed looks like rest to the IMU alone); m/s.
+  /// Rest also needs the estimated speed below this or below 3 sigma of the velocity, and no
+  /// valid GPS fix within 1 s reporting a speed above it (a smooth road at constant speed, or a
+  /// smooth launch without vibration, looks like rest to the IMU alone); m/s.
   double rest_max_speed_mps = 1.0;
   double zupt_sigma_mps = 0.02;
   double zaru_sigma_rads = 1e-3;
