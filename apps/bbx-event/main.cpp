@@ -1,6 +1,7 @@
 // bbx-event: Part 563 crash events of a dump in the vehicle frame (docs/bbx-event.md).
 // Thin front end: inputs through bbx::io, parse (bbx::parse), calibrate (bbx::calib), mounting
-// (bbx::vehicle), one bbx::event::analyze call, the output directory written all or nothing.
+// (bbx::vehicle), the speed (bbx::event::navigated_speed, libs/nav), one bbx::event::analyze call,
+// the output directory written all or nothing.
 // Exit codes: docs/exit-codes.md (and --help).
 #include <optional>
 #include <string>
@@ -13,9 +14,12 @@
 #include <bbx/calib/command.hpp>
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/event/capture.hpp>
+#include <bbx/event/nav_speed.hpp>
 #include <bbx/event/report.hpp>
 #include <bbx/io/input.hpp>
 #include <bbx/io/output.hpp>
+#include <bbx/nav/imu_delay.hpp>
+#include <bbx/nav/recorded_gravity.hpp>
 #include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/vehicle/mounting.hpp>
@@ -29,11 +33,16 @@ int main(int argc, char** argv) {
                   "Outputs: event.json delta_v.csv precrash.csv acceleration_563.csv rollover.csv "
                   "(docs/bbx-event.md), written all or nothing. 4 also when the mounting cannot be "
                   "estimated from the dump (give --mounting).");
-  std::string input_path, calib_path, mounting_opt, out_dir;
+  std::string input_path, calib_path, mounting_opt, out_dir, speed_source = "nav";
   bool quiet = false;
   app.add_option("DUMP", input_path, "dump file, or - for standard input")->required();
   app.add_option("--calib", calib_path, "calibration file (bbx-calib); without it the raw datasheet scale is used");
   app.add_option("--mounting", mounting_opt, "FILE | identity | seed (default: estimated from the dump)");
+  app.add_option("--speed-source", speed_source,
+                 "nav: GPS-aided inertial speed at every sample (bbx-nav's smoother); gps: the 1 Hz GPS speed, "
+                 "interpolated. nav falls back to gps, and says so in the limitations, when the navigation fails")
+      ->check(CLI::IsMember({"nav", "gps"}))
+      ->capture_default_str();
   app.add_option("-o,--output", out_dir, "output directory (created if missing)")->required();
   app.add_flag("-q,--quiet", quiet, "no summary on stdout");
   return bbx::app::run(app, argc, argv, [&] {
@@ -67,7 +76,15 @@ int main(int argc, char** argv) {
     }
     bbx::event::EventParams params;
     if (!calib.accel.calibrated) params.accel_scale_sigma = bbx::event::uncalibrated_accel_scale_sigma;
-    bbx::event::Analysis a = bbx::event::analyze(samples, dump.gps.records, info, mounting, params);
+    bbx::event::NavSpeed speed;
+    if (bbx::event::speed_source_from_name(speed_source) == bbx::event::SpeedSource::navigation)
+      speed = bbx::event::navigated_speed(samples, dump.gps.records, mounting, {}, bbx::nav::recorded_gravity_mps2(dump),
+                                          bbx::nav::imu_filter_delay(dump));
+    bbx::event::Analysis a = bbx::event::analyze(samples, dump.gps.records, info, mounting, params, speed.series);
+    if (auto l = bbx::event::speed_fallback_limitation(speed); !l.empty()) {
+      bbx::app::warning("bbx-event", l);
+      a.limitations.push_back(std::move(l));
+    }
     for (auto& s : assumed) a.limitations.push_back(s);
     for (auto& w : bbx::parse::damage_warnings(dump)) {  // nothing lost silently (issue 9)
       bbx::app::warning("bbx-event", w);

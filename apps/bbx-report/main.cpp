@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
   app.add_option("--factory", factory_path, "factory-calibration dump (#[f f]#): self-tests, drift, poses; the "
                                             "calibration too when --calib is not given");
   app.add_option("--mounting", params.mounting, "FILE | identity | seed (default: estimated from the dump)");
+  std::string speed_source = "nav";
+  app.add_option("--speed-source", speed_source, "nav | gps, as bbx-event's --speed-source")
+      ->check(CLI::IsMember({"nav", "gps"}))
+      ->capture_default_str();
   app.add_option("--case", case_fields, "case field key=value (repeatable; shown first, in order)");
   app.add_option("--date", params.analysis_date, "date of analysis, ISO 8601 (default: now, UTC)");
   app.add_option("-o,--output", out_dir, "output directory (created if missing)")->required();
@@ -66,6 +70,7 @@ int main(int argc, char** argv) {
       if (eq == std::string::npos || eq == 0) throw bbx::io::Failure(ExitCode::usage, "--case '" + c + "': use key=value");
       params.case_fields.emplace_back(c.substr(0, eq), c.substr(eq + 1));
     }
+    params.speed_source = bbx::event::speed_source_from_name(speed_source).value();  // CLI::IsMember checked it
     if (params.analysis_date.empty()) params.analysis_date = now_utc_iso();
     params.command_line = command_line(argc, argv);
     if (const auto e = params.validate(); !e.empty()) throw bbx::io::Failure(ExitCode::usage, e.front());

@@ -5,6 +5,7 @@ add_library(bbx_event
   src/clipping.cpp
   src/event_facts.cpp
   src/nav_speed.cpp
+  src/speed_source.cpp
   src/part563.cpp
   src/precrash.cpp
   src/report_json.cpp

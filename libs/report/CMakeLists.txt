@@ -51,8 +51,8 @@ add_library(bbx_report
 add_library(bbx::report ALIAS bbx_report)
 target_include_directories(bbx_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bbx_report PUBLIC bbx::io
-                                 PRIVATE bbx::event bbx::nav bbx::fusion bbx::calib bbx::vehicle bbx::parse bbx::imu
+target_link_libraries(bbx_report PUBLIC bbx::io bbx::event
+                                 PRIVATE bbx::nav bbx::fusion bbx::calib bbx::vehicle bbx::parse bbx::imu
                                          bbx::version fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_features(bbx_report PUBLIC cxx_std_20)
 bbx_target_warnings(bbx_report)

@@ -148,12 +148,9 @@ TEST_P(RigAcceptance, SpeedAtTimeZeroBothSources) {
     std::printf("| %s | %s | speed at time zero %.2f +- %.2f km/h (truth %.1f, %+.2f) |\n", GetParam(),
                 a->speed_source.c_str(), *e.speed_at_time_zero_kmh, *e.speed_at_time_zero_sigma_kmh, *truth_kmh, err);
     EXPECT_GT(*e.speed_at_time_zero_sigma_kmh, 0.0);
-    // The GPS speed is within 1 km/h of the truth. The navigated speed is not yet (2-3 km/h, 3-4
-    // sigma off on oblique_impact, two_events, unusual_mounting), which is why bbx-event keeps the
-    // GPS speed (docs/bbx-event.md "Speed source"); its values are printed, not asserted.
-    if (a == &gps) {
-      EXPECT_LE(std::abs(err), 1.0);
-    }
+    // Issue 12: the navigated speed (bbx-event's default) within 0.5 km/h of the truth; the 1 Hz
+    // GPS speed, the fallback, within 1 km/h.
+    EXPECT_LE(std::abs(err), a == &gps ? 1.0 : 0.5);
   }
 }
 

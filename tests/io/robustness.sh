@@ -94,6 +94,9 @@ row collision "bbx-nav: -o is the input" 6 '$nav $in/crash.txt -o $in/crash.txt'
 row collision "bbx-nav: sidecar is the calibration" 6 '$nav $in/crash.txt --calib $in/calib.json -o $out/n.csv --meta $in/calib.json' '! test -e $out/n.csv'
 row collision "bbx-nav: CSV and sidecar are one file" 6 '$nav $in/crash.txt -o $out/n.csv --meta $out/n.csv' '! test -e $out/n.csv'
 row success "bbx-event: the frontal crash, inputs identical" 0 '$event $in/crash.txt --calib $in/calib.json -q -o $out/evok' 'test -s $out/evok/event.json'
+row success "bbx-event: speed from the navigation by default" 0 '$event $in/crash.txt --calib $in/calib.json -q -o $out/evnav' 'jq -e ".speed_source == \"GPS-aided inertial (RTS smoothed)\"" $out/evnav/event.json'
+row success "bbx-event: --speed-source gps" 0 '$event $in/crash.txt --calib $in/calib.json --speed-source gps -q -o $out/evgps' 'jq -e ".speed_source | startswith(\"GPS (1 Hz\")" $out/evgps/event.json'
+row usage "bbx-event: --speed-source other" 2 '$event $in/crash.txt --speed-source radar -q -o $out/evbad' '! test -e $out/evbad/event.json'
 row success "bbx-nav: the frontal crash, inputs identical" 0 '$nav $in/crash.txt --calib $in/calib.json -o $out/navok.csv' 'test -s $out/navok.csv && test -s $out/navok.json'
 row invalid "bbx-event: not a dump" 4 '$event $in/notadump.txt -o $out/ne' '! test -e $out/ne/event.json'
 row invalid "bbx-nav: not a dump" 4 '$nav $in/notadump.txt -o $out/nn.csv' '! test -e $out/nn.csv'
@@ -229,7 +232,8 @@ done
 e2e=$src/testdata/rig/e2e_short_crash/dump.txt
 flips bbx-fuse kinds "$e2e" 0 '$fuse $F -o $out/flip.csv' "$damage"' && jq -e ".input.parse_errors > 0" $out/flip.json'
 flips bbx-nav kinds "$e2e" 0 '$nav $F --mounting seed -o $out/flipn.csv' "$damage"' && jq -e ".input.parse_errors > 0" $out/flipn.json'
-flips bbx-event kinds "$e2e" 0 '$event $F --mounting seed -q -o $out/flipe' "$damage"' && jq -e "[.limitations[] | test(\"parse errors\")] | any" $out/flipe/event.json'
+# bbx-event's navigation on the flips is bbx-nav's row above: --speed-source gps keeps it once.
+flips bbx-event kinds "$e2e" 0 '$event $F --mounting seed --speed-source gps -q -o $out/flipe' "$damage"' && jq -e "[.limitations[] | test(\"parse errors\")] | any" $out/flipe/event.json'
 flips bbx-calib-apply kinds "$e2e" 0 '$calib apply $F -c $in/calib.json -o $out/flipa.csv' "$damage"' && jq -e ".input.parse_errors > 0" $out/flipa.json'
 flips bbx-calib-gyro kinds "$e2e" 0 '$calib gyro $F --force' "$damage"
 # The factory dump has only an f section: a damaged #[f loses the whole record (exit 4, said so).

@@ -22,32 +22,38 @@ SpeedSeries speed_series(const nav::NavResult& result) {
   return s;
 }
 
+NavSpeed checked_speed(const nav::NavResult& result) {
+  NavSpeed out;
+  SpeedSeries s = speed_series(result);
+  for (std::size_t i = 0; i < s.t_s.size(); ++i)
+    if (!std::isfinite(s.speed_kmh[i]) || !std::isfinite(s.speed_sigma_kmh[i])) {
+      out.problem = "navigation gave a non-finite speed";
+      return out;
+    }
+  if (s.t_s.size() < 2) {
+    out.problem = "navigation gave fewer than 2 states";
+    return out;
+  }
+  out.series = std::move(s);
+  return out;
+}
+
 NavSpeed navigated_speed(std::span<const imu::ImuSample> samples, std::span<const parse::GpsRecord> gps,
                          const vehicle::Mounting& mounting, const nav::NavParams& params,
                          std::optional<double> recorded_gravity_mps2, std::optional<nav::ImuFilterDelay> imu_delay) {
-  NavSpeed out;
-  if (!mounting.valid) {
-    out.problem = "no valid mounting";
-    return out;
-  }
+  if (!mounting.valid) return {{}, "no valid mounting"};
   try {
     const auto fixes = nav::gps_fixes(gps);
-    const nav::NavResult r = nav::navigate({samples, fixes.fixes, mounting.body_from_mpu, recorded_gravity_mps2, imu_delay}, params);
-    SpeedSeries s = speed_series(r);
-    for (std::size_t i = 0; i < s.t_s.size(); ++i)
-      if (!std::isfinite(s.speed_kmh[i]) || !std::isfinite(s.speed_sigma_kmh[i])) {
-        out.problem = "navigation gave a non-finite speed";
-        return out;
-      }
-    if (s.t_s.size() < 2) {
-      out.problem = "navigation gave fewer than 2 states";
-      return out;
-    }
-    out.series = std::move(s);
+    return checked_speed(
+        nav::navigate({samples, fixes.fixes, mounting.body_from_mpu, recorded_gravity_mps2, imu_delay}, params));
   } catch (const std::exception& e) {
-    out.problem = std::string("navigation failed: ") + e.what();
+    return {{}, std::string("navigation failed: ") + e.what()};
   }
-  return out;
+}
+
+std::string speed_fallback_limitation(const NavSpeed& speed) {
+  if (speed.problem.empty()) return {};
+  return "speed: the 1 Hz GPS speed is used, because the GPS-aided inertial speed failed (" + speed.problem + ")";
 }
 
 }  // namespace bbx::event

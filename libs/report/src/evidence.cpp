@@ -12,6 +12,7 @@
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/calib/sample_input.hpp>
 #include <bbx/event/capture.hpp>
+#include <bbx/event/nav_speed.hpp>
 #include <bbx/io/exit_code.hpp>
 #include <bbx/nav/gps_fix.hpp>
 #include <bbx/nav/recorded_gravity.hpp>
@@ -64,6 +65,17 @@ void calibrate(Evidence& e, const ReportParams& params) {
   e.samples = calib::apply_calibration(e.calib, e.dump.imu.samples);
 }
 
+void navigate(Evidence& e) {
+  const auto gps = nav::gps_fixes(e.dump.gps.records);
+  try {
+    e.nav = nav::navigate({e.samples, gps.fixes, e.mounting.body_from_mpu, nav::recorded_gravity_mps2(e.dump),
+                           nav::imu_filter_delay(e.dump)},
+                          e.nav_params);
+  } catch (const std::exception& ex) {
+    e.nav_problem = std::string("navigation failed: ") + ex.what();
+  }
+}
+
 void analyse_events(Evidence& e, const ReportParams& params) {
   std::vector<std::string> assumed;
   e.capture = event::capture_info(e.dump, version_string, &assumed);
@@ -74,24 +86,22 @@ void analyse_events(Evidence& e, const ReportParams& params) {
                   fmt::format("the mounting cannot be used: {} (give --mounting FILE|identity|seed)",
                               e.mounting.problems.empty() ? "no reason given" : e.mounting.problems.front()));
   if (!e.calib.accel.calibrated) e.event_params.accel_scale_sigma = event::uncalibrated_accel_scale_sigma;
-  e.analysis = event::analyze(e.samples, e.dump.gps.records, e.capture, e.mounting, e.event_params);
+  navigate(e);  // the speed source, as bbx-event's (event::navigated_speed on the same inputs)
+  event::NavSpeed speed;
+  if (params.speed_source == event::SpeedSource::navigation) {
+    if (e.nav)
+      speed = event::checked_speed(*e.nav);
+    else
+      speed.problem = e.nav_problem;
+  }
+  e.analysis = event::analyze(e.samples, e.dump.gps.records, e.capture, e.mounting, e.event_params, speed.series);
+  if (auto l = event::speed_fallback_limitation(speed); !l.empty()) e.analysis.limitations.push_back(std::move(l));
   for (auto& s : assumed) e.analysis.limitations.push_back(std::move(s));
   for (const auto& w : e.damage) e.analysis.limitations.push_back(w);
   if (!e.in.calib && !e.in.factory)
     e.analysis.limitations.emplace_back("no calibration file: datasheet scale, sensor offsets uncorrected");
   else
     e.analysis.limitations.push_back(fmt::format("calibration: {}", e.calib_source));
-}
-
-void navigate(Evidence& e) {
-  const auto gps = nav::gps_fixes(e.dump.gps.records);
-  try {
-    e.nav = nav::navigate({e.samples, gps.fixes, e.mounting.body_from_mpu, nav::recorded_gravity_mps2(e.dump),
-                           nav::imu_filter_delay(e.dump)},
-                          e.nav_params);
-  } catch (const std::exception& ex) {
-    e.nav_problem = std::string("navigation failed: ") + ex.what();
-  }
 }
 
 FilterRun run_filter(const std::vector<imu::ImuSample>& samples, fusion::FilterKind kind, std::string name) {
@@ -121,7 +131,6 @@ Evidence gather_evidence(const ReportInputs& in, const ReportParams& params) {
   e.damage = parse::damage_warnings(e.dump);
   calibrate(e, params);
   analyse_events(e, params);
-  navigate(e);
   e.default_filter = run_filter(e.samples, fusion::FilterKind::bbx, "bbx (bbx-fuse's default)");
   e.seed_filter = run_filter(e.samples, fusion::FilterKind::madgwick, "Madgwick (the seed's, beta 0.1)");
   return e;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <bbx/event/analysis.hpp>
+#include <bbx/event/speed_source.hpp>
 #include <bbx/imu/sample.hpp>
 #include <bbx/nav/navigate.hpp>
 #include <bbx/parse/dump.hpp>
@@ -24,12 +25,19 @@ struct NavSpeed {
   std::string problem;  ///< why it failed ("" on success), for the limitations
 };
 
-/// Runs bbx::nav::navigate on the calibrated samples. Never throws on data: a navigation that
-/// throws or ends non-finite gives an empty series and the reason.
+/// speed_series of a navigation that ran, checked: a non-finite speed or sigma, or fewer than 2
+/// states, gives an empty series and the reason.
+[[nodiscard]] NavSpeed checked_speed(const nav::NavResult& result);
+
+/// Runs bbx::nav::navigate on the calibrated samples, then checked_speed. Never throws on data: a
+/// navigation that throws gives an empty series and the reason.
 [[nodiscard]] NavSpeed navigated_speed(std::span<const imu::ImuSample> samples,
                                        std::span<const parse::GpsRecord> gps, const vehicle::Mounting& mounting,
                                        const nav::NavParams& params = {},
                                        std::optional<double> recorded_gravity_mps2 = std::nullopt,
                                        std::optional<nav::ImuFilterDelay> imu_delay = std::nullopt);
+
+/// The limitation to list when the navigated speed was asked for and failed ("" when it did not).
+[[nodiscard]] std::string speed_fallback_limitation(const NavSpeed& speed);
 
 }  // namespace bbx::event

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include <bbx/event/speed_source.hpp>
 #include <bbx/io/input.hpp>
 
 namespace bbx::report {
@@ -30,6 +31,9 @@ struct ReportParams {
   /// Mounting of the device in the vehicle, as bbx-event's --mounting (docs/vehicle.md): "" =
   /// estimated from the dump, "identity", "seed", or a file name (its text in ReportInputs::mounting).
   std::string mounting;
+  /// Speed of the pre-crash tables and at time zero, as bbx-event's --speed-source: the GPS-aided
+  /// inertial smoother (default; the 1 Hz GPS speed, with a limitation, when it failed) or the GPS.
+  event::SpeedSource speed_source = event::SpeedSource::navigation;
   /// The exact command line, shown in the identification (words joined by spaces, as typed).
   std::string command_line;
   /// One point in `plot_decimation` samples goes into the whole-recording plots (orientation,
