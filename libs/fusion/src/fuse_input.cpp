@@ -37,9 +37,6 @@ ojson matrix_json(const Eigen::Matrix3d& m) {
 }
 ojson vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-// bbx provenance: a dump, or an imu.csv written by bbx-parse (header on line 1, provenance in
-// parse-report.json): bbx-parse's own full header, whose sram_address and line columns no
-// foreign logger writes.
 // Line 1 of the file's head without its line end; complete = false when the head ends first.
 struct FirstLine {
   std::string_view text;
@@ -54,6 +51,9 @@ FirstLine first_line(std::string_view head) {
   return {line, true};
 }
 
+// bbx provenance: a dump, or an imu.csv written by bbx-parse (header on line 1, provenance in
+// parse-report.json): bbx-parse's own full header, whose sram_address and line columns no
+// foreign logger writes.
 bool has_bbx_provenance(std::string_view head, bool is_dump) {
   if (is_dump) return true;
   const std::string_view header = first_line(head).text;

@@ -86,7 +86,7 @@ bool course_align_update(const Prepared& in, const NavParams& prm, const BlockSu
 // A filter that held the speed at zero through a smooth launch took the acceleration for tilt and
 // accelerometer bias (a / g: 11 deg at 0.2 g), so those are opened as well as velocity and
 // position; velocity and position by this epoch's innovations (GPS speed and course when there).
-Cov divergence_reset_noise(const NavParams& prm, const GpsFix& f, const Nominal& x, const Mat3& R,
+Cov divergence_reset_noise(const NavParams& prm, const GpsFix& f, const Nominal& x,
                            const Eigen::Vector2d& position_innovation_m) {
   double dv2 = std::pow(prm.initial_velocity_sigma_mps, 2);
   if (f.speed_mps && f.course_deg) {
@@ -94,7 +94,7 @@ Cov divergence_reset_noise(const NavParams& prm, const GpsFix& f, const Nominal&
     dv2 += (Eigen::Vector2d(std::cos(crs), std::sin(crs)) * *f.speed_mps - x.v.head<2>()).squaredNorm();
   }
   const double st = prm.gps_reset_tilt_sigma_deg * rad, sh = prm.initial_heading_sigma_deg * rad;
-  const Vec3 up_body = R.transpose().col(2);
+  const Vec3 up_body = x.q.conjugate() * Vec3::UnitZ();
   Cov added = Cov::Zero();
   added.block<3, 3>(ia, ia) = st * st * (Mat3::Identity() - up_body * up_body.transpose()) + sh * sh * up_body * up_body.transpose();
   added.block<3, 3>(iv, iv) = Mat3::Identity() * dv2;
@@ -144,7 +144,7 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
       UpdateResult u = kalman_update<2>(x, P, r, H, Rm, gate);
       c.gps_position_rejected_run = u.accepted ? 0 : c.gps_position_rejected_run + 1;
       if (prm.gps_reset_rejections > 0 && c.gps_position_rejected_run >= static_cast<std::size_t>(prm.gps_reset_rejections)) {
-        const Cov added = divergence_reset_noise(prm, f, x, x.q.toRotationMatrix(), r);
+        const Cov added = divergence_reset_noise(prm, f, x, r);
         P += added;
         added_noise += added;
         gate = 1e9;  // this epoch's velocity too
