@@ -205,15 +205,25 @@ bool detect_rest(const Prepared& in, const NavParams& prm, const BlockSummary& b
   const double speed_sigma = std::sqrt(std::max(0.0, P.block<3, 3>(iv, iv).trace()));
   if (x.v.norm() > std::max(prm.rest_max_speed_mps, 3.0 * speed_sigma)) return false;
   double sum = 0.0, sum2 = 0.0;
+  Vec3 f_sum = Vec3::Zero();
   const double n = static_cast<double>(blk.last - blk.first + 1);
   for (std::size_t i = blk.first; i <= blk.last; ++i) {
     if (in.gps_moving[i] || (in.gyro[i] - x.bg).norm() > prm.rest_gyro_rads) return false;
-    const double a = (in.accel[i] - x.ba).norm();
+    const Vec3 f = in.accel[i] - x.ba;
+    const double a = f.norm();
+    f_sum += f;
     sum += a;
     sum2 += a * a;
   }
   const double var = std::max(0.0, sum2 / n - (sum / n) * (sum / n));
-  return n >= 2 && std::sqrt(var) <= prm.rest_accel_std_mps2;
+  if (n < 2 || std::sqrt(var) > prm.rest_accel_std_mps2) return false;
+  // At rest the specific force is gravity's reaction, vertical in NED. A steady acceleration
+  // without rotation (a smooth launch or braking: |f| and the gyro cannot tell it from rest)
+  // shows as a horizontal part. The allowance grows by g x 3 tilt sigmas: a tilt error puts
+  // gravity into the horizontal too.
+  const double tilt_sigma = std::sqrt(std::max(0.0, P(ia, ia) + P(ia + 1, ia + 1)));
+  const double horizontal = (x.q * (f_sum / n)).head<2>().norm();
+  return horizontal <= prm.rest_max_horizontal_accel_mps2 + 3.0 * in.earth.gravity_ned_mps2.z() * tilt_sigma;
 }
 
 void rest_updates(const Prepared& in, const NavParams& prm, const BlockSummary& blk, Nominal& x,

@@ -109,6 +109,11 @@ struct NavParams {
   /// valid GPS fix within 1 s reporting a speed above it (a smooth road at constant speed, or a
   /// smooth launch without vibration, looks like rest to the IMU alone); m/s.
   double rest_max_speed_mps = 1.0;
+  /// Rest also needs the block's mean specific force, rotated to NED with the estimated attitude,
+  /// to have a horizontal part below this plus g x 3 x the tilt sigma (m/s^2, 0..10): a steady
+  /// acceleration without rotation is not a rest even where no GPS can say so (a smooth launch
+  /// in a GPS loss). 0.1 = the accelerometer-bias prior (initial_accel_bias_sigma_mps2).
+  double rest_max_horizontal_accel_mps2 = 0.1;
   double zupt_sigma_mps = 0.02;
   double zaru_sigma_rads = 1e-3;
 
