@@ -5,6 +5,7 @@
 // navigate() call (setup + forward + smoother + the per-sample outputs).
 #include <benchmark/benchmark.h>
 
+#include <bbx/calib/calibration.hpp>
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/nav/navigate.hpp>
 #include <bbx/sim/scenario_json.hpp>
@@ -31,7 +32,8 @@ const Input& input() {
     last.duration_s += 127.2 - scenario.duration_s() + 0.005;
     const auto sim = bbx::sim::simulate(scenario, scenario.seed);
     Input r;
-    r.samples = sim.samples;
+    // Calibrated as bbx-nav's input is (--calib): with the simulator's true errors.
+    r.samples = bbx::calib::apply_calibration(navtest::true_calibration(sim.errors), sim.samples);
     if (r.samples.size() > 12720) r.samples.resize(12720);
     r.gps = navtest::firmware1_gps(sim, scenario);
     r.body_from_mpu = scenario.body_from_mpu;
@@ -98,11 +100,16 @@ BENCHMARK(BM_NavPrepare)->Unit(benchmark::kMillisecond);
 void BM_NavigateForwardAndSmoother(benchmark::State& state) {
   const Input& in = input();
   const auto p = params();
+  std::size_t fallbacks = 0;
   for (auto _ : state) {
     auto r = bbx::nav::navigate(in.nav_input(), p);
     benchmark::DoNotOptimize(r.smoothed.data());
+    fallbacks = r.smoother_fallbacks;
   }
   per_sample(state, in.samples.size());
+  // A smoother block that falls back to the forward estimate skips its gain: the time only counts
+  // with none.
+  state.counters["smoother_fallbacks"] = static_cast<double>(fallbacks);
 }
 BENCHMARK(BM_NavigateForwardAndSmoother)->Unit(benchmark::kMillisecond);
 
