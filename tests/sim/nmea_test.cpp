@@ -1,6 +1,7 @@
 // GPS NMEA output: checksums, fields from truth, fix loss, UTC rollover.
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -72,6 +73,43 @@ TEST(Nmea, FixLossAndPositionSpeedFromTruth) {
     const double speed_mps = std::stod(f[7]) * 1852.0 / 3600.0;
     EXPECT_NEAR(speed_mps, std::hypot(t.velocity_ned_mps.x(), t.velocity_ned_mps.y()), 1e-3);
   }
+}
+
+// Doppler noise of sigma per NED axis: the speed error and the across-track error
+// (speed x course error) each have sigma; the along-track and across-track errors are
+// uncorrelated. 10 noise seeds, epochs above 5 m/s.
+TEST(Nmea, DopplerVelocityNoiseReachesSpeedAndCourse) {
+  Scenario s = test::bundled("city_drive_frontal_crash");
+  s.gps.horizontal_sigma_m = 0.0;
+  s.gps.vertical_sigma_m = 0.0;
+  s.gps.speed_sigma_mps = 0.0;
+  s.gps.velocity_sigma_mps = 0.2;
+  const Trajectory traj(s);
+  double along2 = 0.0, across2 = 0.0, cross = 0.0;
+  int n_epochs = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    for (const NmeaSentence& n : generate_nmea(s, traj, seed)) {
+      if (n.text.rfind("$GPRMC", 0) != 0) continue;
+      const auto f = fields(n.text);
+      if (f[2] != "A") continue;
+      const TruthState t = traj.at(n.t_epoch_s);
+      const double ground = t.velocity_ned_mps.head<2>().norm();
+      if (ground < 5.0) continue;
+      const double along = std::stod(f[7]) * 1852.0 / 3600.0 - ground;
+      double dc = std::stod(f[8]) * std::numbers::pi / 180.0 - std::atan2(t.velocity_ned_mps.y(), t.velocity_ned_mps.x());
+      dc = std::remainder(dc, 2.0 * std::numbers::pi);
+      const double across = ground * dc;
+      along2 += along * along;
+      across2 += across * across;
+      cross += along * across;
+      ++n_epochs;
+    }
+  }
+  ASSERT_GT(n_epochs, 300);
+  const double k = n_epochs;
+  EXPECT_NEAR(std::sqrt(along2 / k), 0.2, 0.03);
+  EXPECT_NEAR(std::sqrt(across2 / k), 0.2, 0.03);
+  EXPECT_NEAR(cross / k / 0.04, 0.0, 0.15);  // correlation coefficient
 }
 
 TEST(Nmea, UtcDateRollsOverAtMidnight) {

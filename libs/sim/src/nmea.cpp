@@ -73,6 +73,12 @@ std::vector<NmeaSentence> generate_nmea(const Scenario& scenario, const Trajecto
       err.z() = phi * err.z() + drive * g.vertical_sigma_m * rng.normal();
     }
     const double speed_noise = g.speed_sigma_mps * rng.normal();
+    // Drawn only when on, so the other scenarios' noise sequences stay as they were.
+    Eigen::Vector2d doppler = Eigen::Vector2d::Zero();
+    if (g.velocity_sigma_mps > 0.0) {
+      doppler.x() = g.velocity_sigma_mps * rng.normal();  // two statements: a fixed draw order
+      doppler.y() = g.velocity_sigma_mps * rng.normal();
+    }
     bool fix = true;
     for (const FixLoss& f : g.fix_loss) {
       if (t >= f.t_start_s && t < f.t_end_s) fix = false;
@@ -92,10 +98,11 @@ std::vector<NmeaSentence> generate_nmea(const Scenario& scenario, const Trajecto
       const double lat = g.origin_lat_deg + p.x() / meridian / bbx::imu::rad_per_deg;
       const double lon = g.origin_lon_deg + p.y() / (normal * std::cos(lat0)) / bbx::imu::rad_per_deg;
       const double alt = g.origin_alt_m - p.z();
-      const double ground = std::hypot(s.velocity_ned_mps.x(), s.velocity_ned_mps.y());
+      const Eigen::Vector2d v_h = s.velocity_ned_mps.head<2>() + doppler;
+      const double ground = v_h.norm();
       const double speed = std::max(0.0, ground + speed_noise);
       if (ground > 0.5) {  // receivers hold the last course when (nearly) stopped
-        course_deg = std::atan2(s.velocity_ned_mps.y(), s.velocity_ned_mps.x()) / bbx::imu::rad_per_deg;
+        course_deg = std::atan2(v_h.y(), v_h.x()) / bbx::imu::rad_per_deg;
         if (course_deg < 0.0) course_deg += 360.0;
       }
       const std::string lat_s = coordinate(lat, true);

@@ -120,6 +120,7 @@ std::vector<std::string> Scenario::validate() const {
   if (!(std::abs(earth.inclination_deg) <= 90.0)) bad("/earth/inclination_deg", "must be within +-90");
   if (!(gps.rate_hz > 0.0 && gps.rate_hz <= 10.0)) bad("/gps/rate_hz", "must be in (0, 10]");
   if (gps.baud <= 0) bad("/gps/baud", "must be > 0");
+  if (!(gps.velocity_sigma_mps >= 0.0)) bad("/gps/velocity_sigma_mps", "must be >= 0");
   if (!detail::parse_utc(gps.utc_start)) bad("/gps/utc_start", "must be YYYY-MM-DDTHH:MM:SSZ");
   if (!(std::abs(gps.origin_lat_deg) < 89.0)) bad("/gps/origin_lat_deg", "must be within +-89");
   for (std::size_t i = 0; i < gps.fix_loss.size(); ++i) {

@@ -120,6 +120,7 @@ Scenario parse_root(const json& j, const std::string& source) {
     q.number("vertical_sigma_m", p.vertical_sigma_m);
     q.number("position_correlation_s", p.position_correlation_s);
     q.number("speed_sigma_mps", p.speed_sigma_mps);
+    q.number("velocity_sigma_mps", p.velocity_sigma_mps);
     q.integer("satellites", p.satellites);
     q.number("hdop", p.hdop);
     q.number("vdop", p.vdop);

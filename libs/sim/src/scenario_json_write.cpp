@@ -76,7 +76,8 @@ std::string scenario_to_json(const Scenario& s) {
               {"utc_start", g.utc_start}, {"horizontal_sigma_m", g.horizontal_sigma_m},
               {"vertical_sigma_m", g.vertical_sigma_m},
               {"position_correlation_s", g.position_correlation_s},
-              {"speed_sigma_mps", g.speed_sigma_mps}, {"satellites", g.satellites},
+              {"speed_sigma_mps", g.speed_sigma_mps}, {"velocity_sigma_mps", g.velocity_sigma_mps},
+              {"satellites", g.satellites},
               {"hdop", g.hdop}, {"vdop", g.vdop}, {"pdop", g.pdop}, {"latency_s", g.latency_s},
               {"baud", g.baud}, {"fix_loss", fl}};
   json segs = json::array();

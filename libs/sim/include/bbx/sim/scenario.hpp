@@ -167,6 +167,10 @@ struct GpsParams {
   double vertical_sigma_m = 3.0;
   double position_correlation_s = 30.0;
   double speed_sigma_mps = 0.05;
+  /// Doppler velocity error per horizontal NED axis (white, m/s): the RMC speed and course come
+  /// from the noisy velocity, so the course carries velocity_sigma / speed of noise across the
+  /// track, as a receiver that does not smooth its course. 0 = off: the course is exact.
+  double velocity_sigma_mps = 0.0;
   int satellites = 9;
   double hdop = 0.9;
   double vdop = 1.4;
