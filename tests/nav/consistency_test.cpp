@@ -1,5 +1,7 @@
-// Acceptance 3: the attitude NEES over a Monte-Carlo of drives whose modelled random constants
-// are drawn from the navigator's priors (prior_draw.hpp), with the default parameters.
+// Acceptance 3: the attitude NEES over a Monte-Carlo of drives whose random parts follow the
+// navigator's model (prior_draw.hpp): the random constants drawn from its priors, the receiver's
+// and the magnetometer's noise as its noise model says; the default parameters but for the two
+// noises the simulator cannot draw (the constraint's and the GPS white part, set to the truth's).
 //
 // One drive's attitude error is one draw, not one per second: it is dominated by the tilt /
 // accelerometer-bias combination and the heading / declination error, which stay for the whole
@@ -39,11 +41,8 @@ TEST_P(Consistency, AttitudeNeesOverDrawnDrives) {
                            "drives {:.2f} .. {:.2f}); per body axis {:.2f} {:.2f} {:.2f} (1 each)\n",
                            GetParam(), kSeeds, nees, lo, hi, run_min, run_max, axes[0] / kSeeds, axes[1] / kSeeds,
                            axes[2] / kSeeds);
-  // Asserted: the sigmas do not understate the errors. The lower bound is printed: the default
-  // priors overstate them (the magnetometer heading sigma is 3 deg per block against this
-  // simulator's 0.27 deg), so the mean sits at 1.4-3.0 depending on the seeds (docs/nav.md
-  // "Measured"). A too-large sigma is the safe side for evidence; a too-small one is not.
   EXPECT_LE(nees, hi) << "the attitude sigmas understate the errors";
+  EXPECT_GE(nees, lo) << "the attitude sigmas overstate the errors";
 }
 
 INSTANTIATE_TEST_SUITE_P(NavSlow, Consistency,

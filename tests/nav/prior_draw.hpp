@@ -33,8 +33,20 @@ struct DrawnDrive {
 ///   calibration does not fit it);
 /// - the reference declination's error: declination_sigma_deg;
 /// - the fix-time error of the GPS records: gps_time_offset_sigma_s.
-/// Everything else is the scenario's (the simulator's receiver keeps its 3.0 m vertical error,
-/// 26 % over the navigator's VDOP 1.4 x UERE 1.7 m; docs/nav.md "Measured").
+/// The receiver's and the magnetometer's noise follow the navigator's noise model too:
+/// - position error Gauss-Markov with sigma HDOP x gps_uere_m horizontally, VDOP x gps_uere_m
+///   vertically, correlation time gps_error_correlation_s;
+/// - Doppler velocity noise gps_velocity_sigma_mps per horizontal axis, the only speed and course
+///   noise (along and across the track alike, as gps_velocity_sigma_mps and
+///   gps_velocity_cross_sigma_mps by default);
+/// - magnetometer white noise per sample that makes mag_heading_sigma_deg per block.
+/// Not drawn from the model, the scenario's: the vibration (the navigator's accelerometer noise
+/// is white, measured on the rests), the vehicle's zero side slip (the constraint allows
+/// nhc_sigma_mps) and the GPS white position part (gps_white_sigma_m; the simulator has only
+/// the NMEA rounding).
+/// Without the noise part the simulator's sensors are better than the model on most counts (exact
+/// course, 0.27 deg of magnetometer noise per block against 3) and worse on one (vertical error
+/// 3.0 m against VDOP 1.4 x UERE 1.7 = 2.4 m); docs/nav.md "Measured" gives both runs.
 DrawnDrive simulate_drive_from_priors(const std::string& name, std::uint64_t seed, bbx::nav::NavParams params);
 
 }  // namespace navtest

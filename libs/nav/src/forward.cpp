@@ -22,8 +22,12 @@ Cov process_noise(const Prepared& in, const NavParams& prm, const NoiseInputs& n
   const double sg2 = in.gyro_noise_rads_rthz * in.gyro_noise_rads_rthz;
   const double sa2 = in.accel_noise_mps2_rthz * in.accel_noise_mps2_rthz;
   const double sc2 = static_cast<double>(clipped) * prm.clipped_velocity_sigma_mps * prm.clipped_velocity_sigma_mps;
+  // Roll/pitch gyro columns: the attitude variance grows to k^2 (S + r)^2 over a manoeuvre, one
+  // coherent error (NavParams::gyro_scale_coherence_s): the step is k^2 ((S + r)^2 - S^2).
+  const double k2 = prm.gyro_scale_uncertainty * prm.gyro_scale_uncertainty;
+  const double scale_var = k2 * rotation_rad * (2.0 * noise.prior_rotation_rad + rotation_rad);
   for (int k = 0; k < 3; ++k) {
-    Q(ia + k, ia + k) = sg2 * T + std::pow(prm.gyro_scale_uncertainty * rotation_rad, 2);
+    Q(ia + k, ia + k) = sg2 * T + scale_var;
     Q(iv + k, iv + k) = sa2 * T + sc2;
     Q(ip + k, ip + k) = sa2 * T * T * T / 3.0 + sc2 * T * T / 4.0;
     Q(iv + k, ip + k) = Q(ip + k, iv + k) = sa2 * T * T / 2.0 + sc2 * T / 2.0;
@@ -75,6 +79,7 @@ void run_forward(const Prepared& in, const NavParams& prm, ForwardRun& out) {
 
   BlockTransition bt;
   std::size_t first = 1;
+  double prior_rotation = 0.0;
   while (first < n) {
     const std::size_t last = std::min(n - 1, first + bs - 1);
     bt.reset(x.q.toRotationMatrix());
@@ -99,7 +104,9 @@ void run_forward(const Prepared& in, const NavParams& prm, ForwardRun& out) {
     node.phi = bt.phi(x.q.toRotationMatrix());
     node.phi.gps_decay = gps_decay(prm, bt.duration_s());
     x.gps_err *= node.phi.gps_decay;
-    node.noise = {bt.duration_s(), rotation, clipped};
+    prior_rotation *= std::exp(-bt.duration_s() / prm.gyro_scale_coherence_s);
+    node.noise = {bt.duration_s(), rotation, prior_rotation, clipped};
+    prior_rotation += rotation;
     P = node.phi.propagate(P, process_noise(in, prm, node.noise));
     node.predicted = x;
     BlockSummary b{first, last, in.t_s[last] - last_pulse_t <= prm.pulse_hold_s,

@@ -294,10 +294,14 @@ void mag_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
   // docs/nav.md).
   const Azimuth measured = azimuth_in_ned(R, m);
   // The true field's azimuth is the reference's plus the bias state: r = az_ref + b - az(R m),
-  // H_b = -1 (docs/nav.md "State").
+  // H_b = -1 (docs/nav.md "State"). H_theta is taken at the predicted field R' Rz(b) ref, not at
+  // the measured m: the measured one carries the noise that is in r too, and the pair biased the
+  // tilt (errors in variables: +0.5 deg of roll over a hill climb whose magnetometer noise was
+  // the 3 deg per block the filter assumes).
   const double psi_err = wrap_pi(std::atan2(ref.y(), ref.x()) + x.mag_azimuth_bias_rad - measured.rad);
+  const Vec3 predicted_body = R.transpose() * (Eigen::AngleAxisd(x.mag_azimuth_bias_rad, Vec3::UnitZ()) * ref);
   Jacobian<1> H = Jacobian<1>::Zero();
-  H.block<1, 3>(0, ia) = measured.h_theta;
+  H.block<1, 3>(0, ia) = azimuth_in_ned(R, predicted_body).h_theta;
   H(0, imag) = -1.0;
   const double s = in.noise_sigma[m_mag_heading];
   Eigen::Matrix<double, 1, 1> r(psi_err);

@@ -92,7 +92,7 @@ nlohmann::json params_json(const NavParams& p) {
   BBX_NAV_P(gps_altitude_lag_s); BBX_NAV_P(course_align_heading_sigma_deg);
   BBX_NAV_P(course_align_min_speed_mps); BBX_NAV_P(course_align_sigma_deg); BBX_NAV_P(course_align_max_yaw_rate_rads); BBX_NAV_P(use_magnetometer); BBX_NAV_P(mag_heading_sigma_deg);
   BBX_NAV_P(declination_sigma_deg); BBX_NAV_P(gps_time_offset_sigma_s); BBX_NAV_P(mag_field_tolerance); BBX_NAV_P(mag_dip_tolerance_deg); BBX_NAV_P(rest_gyro_rads);
-  BBX_NAV_P(rest_accel_std_mps2); BBX_NAV_P(rest_max_speed_mps); BBX_NAV_P(rest_max_horizontal_accel_mps2); BBX_NAV_P(zupt_sigma_mps); BBX_NAV_P(zaru_sigma_rads); BBX_NAV_P(nhc_min_speed_mps);
+  BBX_NAV_P(rest_accel_std_mps2); BBX_NAV_P(rest_max_speed_mps); BBX_NAV_P(rest_max_horizontal_accel_mps2); BBX_NAV_P(gyro_scale_coherence_s); BBX_NAV_P(zupt_sigma_mps); BBX_NAV_P(zaru_sigma_rads); BBX_NAV_P(nhc_min_speed_mps);
   BBX_NAV_P(nhc_sigma_mps); BBX_NAV_P(nhc_max_lateral_accel_mps2); BBX_NAV_P(nhc_max_yaw_rate_rads);
   BBX_NAV_P(clip_fraction); BBX_NAV_P(pulse_accel_mps2); BBX_NAV_P(pulse_hold_s); BBX_NAV_P(clipped_velocity_sigma_mps);
   BBX_NAV_P(noise_adapt_passes); BBX_NAV_P(noise_adapt_tolerance); BBX_NAV_P(noise_adapt_min_updates); BBX_NAV_P(gps_white_sigma_min_m); BBX_NAV_P(gps_white_sigma_max_m);

@@ -52,6 +52,7 @@ std::vector<std::string> NavParams::validate() const {
   check(e, "rest_accel_std_mps2", rest_accel_std_mps2, 0.0, 5.0);
   check(e, "rest_max_speed_mps", rest_max_speed_mps, 0.0, 10.0);
   check(e, "rest_max_horizontal_accel_mps2", rest_max_horizontal_accel_mps2, 0.0, 10.0);
+  check(e, "gyro_scale_coherence_s", gyro_scale_coherence_s, 0.1, 3600.0);
   check(e, "gps_reset_rejections", gps_reset_rejections, 0, 100);
   check(e, "gps_reset_tilt_sigma_deg", gps_reset_tilt_sigma_deg, 0.1, 90.0);
   check(e, "zupt_sigma_mps", zupt_sigma_mps, 1e-4, 1.0);

@@ -52,7 +52,8 @@ struct Prepared {
 /// What sets a block's process noise (forward.cpp process_noise).
 struct NoiseInputs {
   double duration_s = 0.0;
-  double rotation_rad = 0.0;  ///< roll/pitch rotation of the block
+  double rotation_rad = 0.0;        ///< roll/pitch rotation of the block
+  double prior_rotation_rad = 0.0;  ///< before it, decayed (NavParams::gyro_scale_coherence_s)
   std::size_t clipped = 0;    ///< clipped samples in the block
 };
 

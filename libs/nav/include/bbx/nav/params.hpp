@@ -23,9 +23,15 @@ struct NavParams {
   double gyro_bias_walk_rads_rts = 2e-5;      ///< gyro bias random walk; 0..1e-2
   double accel_bias_walk_mps2_rts = 2e-4;     ///< accel bias random walk; 0..1
   /// Relative uncertainty of the gyro scale factor / cross-axis terms (not calibrated: bbx::calib
-  /// fits the bias only), 0..0.1: the initial sigma of the yaw-rate column (state gyro_kz), and
-  /// (k |roll/pitch rotation of the block|)^2 added to the attitude variance for the other columns.
+  /// fits the bias only), 0..0.1: the initial sigma of the yaw-rate column (state gyro_kz); the
+  /// other two columns are process noise on the attitude, k^2 ((S + r)^2 - S^2) per block for a
+  /// roll/pitch rotation r after a rotation S that still counts (next).
   double gyro_scale_uncertainty = 0.01;
+  /// The roll/pitch columns' attitude error k x rotation is one error for a whole manoeuvre, not a
+  /// fresh one per block: S above is the roll/pitch rotation so far, decayed with this time
+  /// constant (s, 0.1..3600). Per block alone (k r)^2 summed 30 blocks of an 8 deg pitch-up to 1/30
+  /// of (k x 8 deg)^2. 10 s: a manoeuvre's length (30 s gave the same NEES within 0.06).
+  double gyro_scale_coherence_s = 10.0;
   bool earth_rotation = true;                 ///< gyros sense the Earth rate (a simulator may not)
   /// Also fill NavResult::forward (the filter alone, per sample, for comparisons; 0.4 kB per
   /// sample). Off: only NavResult::smoothed, which is what bbx-nav and bbx-event use.
