@@ -9,6 +9,7 @@ add_library(bbx_nav
   src/geomagnetic.cpp
   src/gps_fix.cpp
   src/imu_delay.cpp
+  src/heading_carry_back.cpp
   src/init.cpp
   src/measurements.cpp
   src/nav_output.cpp

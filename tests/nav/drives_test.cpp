@@ -134,31 +134,40 @@ TEST_P(Drives, NoiseFromRestsMatchesTheSimulatedNoise) {
 }
 
 // Without the magnetometer the heading is unknown until the car rolls: the GPS course aligns it
-// (NavParams::course_align_*). Before that alignment existed the launch settled 40 deg off with a
-// 1.2 deg sigma. Scored from 10 s after the first GPS speed above the alignment speed; the
-// heading within 2 deg RMS and the attitude covariance not too small for its errors.
-TEST_P(Drives, WithoutTheMagnetometerTheCourseAlignsTheHeading) {
-  const auto d = navtest::simulate_drive(GetParam());
+// (NavParams::course_align_*), and that heading is carried back to the start
+// (heading_carry_back.cpp). Before the alignment existed the launch settled 40 deg off with a
+// 1.2 deg sigma. Scored from 10 s like the drives above: the heading within 1 deg RMS, the speed
+// within 0.3 km/h RMS.
+void expect_course_heading(const navtest::Drive& d, const char* label) {
   auto params = navtest::sim_params();
   params.use_magnetometer = false;
   const auto r = bbx::nav::navigate(navtest::nav_input(d), params);
-  double t_moving = -1.0;
-  for (const auto& f : d.gps)
-    if (f.valid && f.speed_mps && *f.speed_mps >= params.course_align_min_speed_mps) {
-      t_moving = f.t_fix_s;
-      break;
-    }
-  ASSERT_GE(t_moving, 0.0) << "the drive never reaches the alignment speed";
-  const auto s = navtest::compare(d, r.smoothed, t_moving + 10.0);
-  std::cout << navtest::describe("no magnetometer, smoothed", s) << "\n";
-  std::size_t aligned = 0;
-  for (const auto& c : r.counts)
-    if (c.name == "gps_course_heading") aligned = c.accepted;
-  EXPECT_GE(aligned, 1u);
-  EXPECT_LE(s.heading_rms_deg, 2.0);
+  const auto s = navtest::compare(d, r.smoothed);
+  std::cout << navtest::describe(label, s) << "\n";
+  bool carried_back = false;
+  for (const auto& w : r.warnings) carried_back = carried_back || w.find("is carried back to the start") != std::string::npos;
+  EXPECT_TRUE(carried_back) << "the drive starts at rest: its heading comes from the first course alignment";
+  EXPECT_LE(s.heading_rms_deg, 1.0);
+  EXPECT_LE(s.speed_rms_kmh, 0.3);
   EXPECT_LE(s.position_rms_m, 5.0);
-  const double k_indep = s.window_s;
-  EXPECT_LE(s.nees_mean, navtest::chi2_quantile(3.0 * k_indep, 1.959964) / k_indep);
+  // One drive's attitude error is one draw (consistency_test.cpp): its time-averaged NEES against
+  // the upper 97.5 % point of chi2(3), 9.35.
+  EXPECT_LE(s.nees_mean, 9.35);
+}
+
+TEST_P(Drives, WithoutTheMagnetometerTheCourseAlignsTheHeading) {
+  expect_course_heading(navtest::simulate_drive(GetParam()), "no magnetometer, smoothed");
+}
+
+// The same with a receiver whose course is noisy (Doppler velocity noise 0.15 m/s per axis, the
+// navigator's gps_velocity_sigma_mps): before the heading was carried back, the samples before the
+// alignment kept the initial guess (a car parked facing 240 deg kept 301 deg, sigma 8.5 deg), and
+// the smoothed speed of 16 braking drives was 1.0 km/h RMS off.
+TEST_P(Drives, WithoutTheMagnetometerANoisyCourseAlignsTheHeading) {
+  auto scenario = navtest::load_drive_scenario(GetParam());
+  scenario.gps.speed_sigma_mps = 0.0;
+  scenario.gps.velocity_sigma_mps = navtest::sim_params().gps_velocity_sigma_mps;
+  expect_course_heading(navtest::simulate_scenario(scenario), "no magnetometer, Doppler course, smoothed");
 }
 
 INSTANTIATE_TEST_SUITE_P(Nav, Drives,

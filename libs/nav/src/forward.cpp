@@ -54,6 +54,7 @@ void run_forward(const Prepared& in, const NavParams& prm, ForwardRun& out) {
   out.nodes.clear();  // capacity kept: a rerun (noise_adapt.cpp) touches no fresh pages
   out.added_noise.clear();
   out.counts = {};
+  out.first_course_alignment_node.reset();
   out.nodes.reserve((n - 1) / bs + 2);
 
   Nominal x = in.x0;
@@ -113,7 +114,10 @@ void run_forward(const Prepared& in, const NavParams& prm, ForwardRun& out) {
                    (x.v - v_start) / std::max(bt.duration_s(), 1e-9),
                    x.q.conjugate() * mag_ned / static_cast<double>(last - first + 1)};
     Cov added = Cov::Zero();
+    const std::size_t aligned_before = out.counts.accepted[m_course_align];
     node.rest = update_node(in, prm, b, next_gps, in.t_s[last], x, P, out.counts, added);
+    if (aligned_before == 0 && out.counts.accepted[m_course_align] > 0 && out.counts.accepted[m_mag_heading] == 0)
+      out.first_course_alignment_node = out.nodes.size() - 1;
     if (!added.isZero(0.0)) out.added_noise.emplace_back(out.nodes.size() - 1, added);
     node.filtered = x;
     node.p_filt = PackedCov(P);

@@ -54,9 +54,10 @@ void initial_state(Setup& s, const NavParams& prm) {
     heading_sigma = std::max(heading_sigma, 10.0 * rad);
   } else if (!mag_ok) {
     heading_sigma = std::max(heading_sigma, 60.0 * rad);
-    s.warnings.push_back("initial heading unknown (no usable magnetometer or GPS course): large initial error");
+    s.warnings.push_back(std::string(kUnknownInitialHeading));
   }
   p.x0.q = from_euler(roll, pitch, std::remainder(heading, 2.0 * std::numbers::pi));
+  p.x0_heading_from_magnetometer = mag_ok;
 
   double sv = prm.initial_velocity_sigma_mps;
   if (g0 && g0->t_epoch_s - t0 < 2.0 && g0->fix.speed_mps && g0->fix.course_deg) {
@@ -70,6 +71,7 @@ void initial_state(Setup& s, const NavParams& prm) {
   }
   const double sp = g0 ? 5.0 + sv * std::abs(g0->t_epoch_s - t0) : 100.0;
 
+  p.x0_heading_sigma_rad = heading_sigma;
   p.p0 = Cov::Zero();
   // The accelerometer tilt assumes a zero accel bias: its error is correlated with the bias error,
   // dtheta = -[g_b]x dba / g^2 (from f = -R' g + b_a), plus an uncorrelated part (motion, noise).

@@ -45,7 +45,9 @@ Vec3 mean_rate(const Prepared& in, const BlockSummary& blk, const Vec3& bias_rad
 }
 
 // An absolute heading has been measured (magnetometer or GPS course) since the start.
-bool heading_observed(const Counts& c) { return c.accepted[m_mag_heading] + c.accepted[m_course_align] > 0; }
+bool heading_observed(const Prepared& in, const Counts& c) {
+  return in.x0_heading_carried_back || c.accepted[m_mag_heading] + c.accepted[m_course_align] > 0;
+}
 
 // Coarse heading alignment (NavParams::course_align_*): the GPS course as the vehicle heading
 // until an absolute heading was measured or while its sigma is large, when the car rolls above
@@ -59,7 +61,7 @@ bool course_align_update(const Prepared& in, const NavParams& prm, const BlockSu
   Jacobian<1> H = Jacobian<1>::Zero();
   H.block<1, 3>(0, ia) = heading.h_theta;
   const double var = (H * P * H.transpose())(0, 0);
-  if (heading_observed(c) && var <= std::pow(prm.course_align_heading_sigma_deg * rad, 2)) return false;
+  if (heading_observed(in, c) && var <= std::pow(prm.course_align_heading_sigma_deg * rad, 2)) return false;
   // What was integrated with the unknown heading is forgotten first: the heading (a rotation about
   // the vertical), the velocity (up to the speed) and the position (what that velocity error
   // integrates to over a GPS correlation time) are given back their prior uncertainty, so that
@@ -248,7 +250,7 @@ void nhc_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
                 Cov& P, Counts& c) {
   // Before any absolute heading the constraint would tie the velocity to an unknown heading, and
   // the GPS velocity that could correct it would then fail its gate.
-  if (blk.pulse_hold || x.v.norm() < prm.nhc_min_speed_mps || !heading_observed(c)) return;
+  if (blk.pulse_hold || x.v.norm() < prm.nhc_min_speed_mps || !heading_observed(in, c)) return;
   Vec3 f = Vec3::Zero();
   for (std::size_t i = blk.first; i <= blk.last; ++i) f += in.accel[i] - x.ba;
   const double n = static_cast<double>(blk.last - blk.first + 1);

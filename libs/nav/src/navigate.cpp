@@ -72,6 +72,7 @@ NavResult navigate(const NavInput& input, const NavParams& params) {
   if (const auto errors = params.validate(); !errors.empty())
     throw std::invalid_argument("navigate: invalid parameters: " + errors.front());
   Setup s = prepare(input, params);
+  carry_back_course_heading(s, params);
   NoiseAdaptation adaptation;
   const ForwardRun fwd = adapt_measurement_noise(s.prepared, params, adaptation);
   const SmoothedRun sm = run_smoother(s.prepared, params, fwd);

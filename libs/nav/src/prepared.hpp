@@ -47,6 +47,12 @@ struct Prepared {
   std::array<double, m_count> noise_sigma{};
   Nominal x0;
   Cov p0 = Cov::Identity();
+  /// x0's heading came from the magnetometer (init.cpp); false: from nothing or one GPS course.
+  bool x0_heading_from_magnetometer = false;
+  double x0_heading_sigma_rad = 0.0;  ///< its part of p0 (about the body z axis)
+  /// x0's heading is the first course alignment's, carried back (carry_back_course_heading): it
+  /// counts as an absolute heading from the start.
+  bool x0_heading_carried_back = false;
 };
 
 /// What sets a block's process noise (forward.cpp process_noise).
@@ -106,6 +112,8 @@ struct ForwardRun {
   /// (node, covariance) that updates at the node added before measuring (the course alignment's
   /// reset, measurements.cpp): part of that node's process noise, ascending by node.
   std::vector<std::pair<std::size_t, Cov>> added_noise;
+  /// Node of the first course alignment when no magnetometer heading was accepted before it.
+  std::optional<std::size_t> first_course_alignment_node;
 };
 
 [[nodiscard]] ForwardRun run_forward(const Prepared& in, const NavParams& params);

@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <bbx/nav/geomagnetic.hpp>
@@ -26,6 +27,10 @@ struct Setup {
   std::vector<std::string> warnings;
 };
 
+/// init.cpp's warning when x0 has no heading; carry_back_course_heading withdraws it.
+inline constexpr std::string_view kUnknownInitialHeading =
+    "initial heading unknown (no usable magnetometer or GPS course): large initial error";
+
 /// Throws std::invalid_argument for bad input (navigate.hpp).
 [[nodiscard]] Setup prepare(const NavInput& input, const NavParams& params);
 /// Gyro and accel read at t + delay (imu_delay.hpp), by linear interpolation between samples.
@@ -35,5 +40,8 @@ void compensate_filter_delay(Prepared& p, const ImuFilterDelay& delay);
 std::string measure_noise(Prepared& p, const NavParams& params);
 /// Initial attitude (accel tilt + mag or GPS-course heading), velocity, position and P0 (init.cpp).
 void initial_state(Setup& s, const NavParams& params);
+/// Without a magnetometer heading at the start, the first GPS-course alignment's heading as x0's
+/// (heading_carry_back.cpp): runs one forward pass to find it.
+void carry_back_course_heading(Setup& s, const NavParams& params);
 
 }  // namespace bbx::nav::detail
