@@ -18,8 +18,6 @@
 #include <bbx/event/report.hpp>
 #include <bbx/io/input.hpp>
 #include <bbx/io/output.hpp>
-#include <bbx/nav/imu_delay.hpp>
-#include <bbx/nav/recorded_gravity.hpp>
 #include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/vehicle/mounting.hpp>
@@ -41,7 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--speed-source", speed_source,
                  "nav: GPS-aided inertial speed at every sample (bbx-nav's smoother); gps: the 1 Hz GPS speed, "
                  "interpolated. nav falls back to gps, and says so in the limitations, when the navigation fails")
-      ->check(CLI::IsMember({"nav", "gps"}))
+      ->check(CLI::IsMember(bbx::event::speed_source_names()))
       ->capture_default_str();
   app.add_option("-o,--output", out_dir, "output directory (created if missing)")->required();
   app.add_flag("-q,--quiet", quiet, "no summary on stdout");
@@ -78,8 +76,7 @@ int main(int argc, char** argv) {
     if (!calib.accel.calibrated) params.accel_scale_sigma = bbx::event::uncalibrated_accel_scale_sigma;
     bbx::event::NavSpeed speed;
     if (bbx::event::speed_source_from_name(speed_source) == bbx::event::SpeedSource::navigation)
-      speed = bbx::event::navigated_speed(samples, dump.gps.records, mounting, {}, bbx::nav::recorded_gravity_mps2(dump),
-                                          bbx::nav::imu_filter_delay(dump));
+      speed = bbx::event::navigated_speed(samples, dump, mounting);
     bbx::event::Analysis a = bbx::event::analyze(samples, dump.gps.records, info, mounting, params, speed.series);
     if (auto l = bbx::event::speed_fallback_limitation(speed); !l.empty()) {
       bbx::app::warning("bbx-event", l);

@@ -14,9 +14,9 @@
 #include <bbx/calib/imu_model.hpp>
 #include <bbx/io/input.hpp>
 #include <bbx/io/output.hpp>
+#include <bbx/nav/dump_input.hpp>
 #include <bbx/nav/nav_output.hpp>
 #include <bbx/nav/navigate.hpp>
-#include <bbx/nav/recorded_gravity.hpp>
 #include <bbx/parse/damage.hpp>
 #include <bbx/parse/dump.hpp>
 #include <bbx/vehicle/mounting.hpp>
@@ -89,16 +89,16 @@ int main(int argc, char** argv) {
                                            {m.body_from_mpu(2, 0), m.body_from_mpu(2, 1), m.body_from_mpu(2, 2)}}},
                         {"problems", m.problems}};
 
-    const auto gps = bbx::nav::gps_fixes(dump.gps.records);
+    const auto nav_input = bbx::nav::dump_nav_input(samples, dump, m.body_from_mpu);
     bbx::nav::NavResult r;
     try {
-      r = bbx::nav::navigate({samples, gps.fixes, m.body_from_mpu, bbx::nav::recorded_gravity_mps2(dump), bbx::nav::imu_filter_delay(dump)}, p);
+      r = bbx::nav::navigate(nav_input.input, p);
     } catch (const Failure&) {
       throw;
     } catch (const std::exception& e) { throw Failure(ExitCode::invalid, std::string("navigation failed: ") + e.what()); }
     meta["parameters"] = bbx::nav::params_json(p);
     meta["result"] = bbx::nav::summary_json(r, m.body_from_mpu);
-    meta["result"]["gps_records_untimed"] = gps.untimed;
+    meta["result"]["gps_records_untimed"] = nav_input.gps_untimed;
 
     const auto csv = outs.open(out_path);
     bbx::nav::write_nav_csv(csv->stream(), r);

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   app.add_option("--mounting", params.mounting, "FILE | identity | seed (default: estimated from the dump)");
   std::string speed_source = "nav";
   app.add_option("--speed-source", speed_source, "nav | gps, as bbx-event's --speed-source")
-      ->check(CLI::IsMember({"nav", "gps"}))
+      ->check(CLI::IsMember(bbx::event::speed_source_names()))
       ->capture_default_str();
   app.add_option("--case", case_fields, "case field key=value (repeatable; shown first, in order)");
   app.add_option("--date", params.analysis_date, "date of analysis, ISO 8601 (default: now, UTC)");

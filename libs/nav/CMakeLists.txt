@@ -4,6 +4,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/data/igrf13_2015_2025.txt BBX_IGRF_TEXT)
 configure_file(src/igrf13_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/igrf13_text.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/igrf13_2015_2025.txt)
 add_library(bbx_nav
+  src/dump_input.cpp
   src/eskf.cpp
   src/forward.cpp
   src/geomagnetic.cpp

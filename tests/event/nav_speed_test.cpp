@@ -26,6 +26,10 @@ TEST(SpeedSource, Names) {
   EXPECT_EQ(bbx::event::speed_source_from_name("gps"), bbx::event::SpeedSource::gps);
   EXPECT_FALSE(bbx::event::speed_source_from_name("GPS"));
   EXPECT_FALSE(bbx::event::speed_source_from_name(""));
+  // The CLIs' list is the names the parser takes, nothing more.
+  const auto names = bbx::event::speed_source_names();
+  EXPECT_EQ(names, (std::vector<std::string>{"nav", "gps"}));
+  for (const auto& n : names) EXPECT_TRUE(bbx::event::speed_source_from_name(n)) << n;
 }
 
 TEST(CheckedSpeed, AGoodNavigationGivesItsSpeedInKmh) {
@@ -55,7 +59,7 @@ TEST(CheckedSpeed, FewerThanTwoStatesFallBack) {
 TEST(NavigatedSpeed, AnInvalidMountingFallsBack) {
   bbx::vehicle::Mounting m;
   m.valid = false;
-  const auto s = bbx::event::navigated_speed({}, {}, m);
+  const auto s = bbx::event::navigated_speed({}, bbx::parse::ParseResult{}, m);
   EXPECT_TRUE(s.series.t_s.empty());
   EXPECT_EQ(s.problem, "no valid mounting");
 }

@@ -135,7 +135,7 @@ TEST_P(RigAcceptance, SpeedAtTimeZeroBothSources) {
   ASSERT_TRUE(m.valid);
   const auto info = bbx::event::capture_info(dump, "test");
   const auto gps = bbx::event::analyze(samples, dump.gps.records, info, m);
-  const auto nav = bbx::event::navigated_speed(samples, dump.gps.records, m);
+  const auto nav = bbx::event::navigated_speed(samples, dump, m);
   ASSERT_TRUE(nav.problem.empty()) << nav.problem;
   const auto fused = bbx::event::analyze(samples, dump.gps.records, info, m, {}, nav.series);
   if (gps.events.empty()) GTEST_SKIP() << "no Part 563 event";

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <exception>
 
-#include <bbx/nav/gps_fix.hpp>
+#include <bbx/nav/dump_input.hpp>
 #include <bbx/nav/query.hpp>
 
 namespace bbx::event {
@@ -38,14 +38,11 @@ NavSpeed checked_speed(const nav::NavResult& result) {
   return out;
 }
 
-NavSpeed navigated_speed(std::span<const imu::ImuSample> samples, std::span<const parse::GpsRecord> gps,
-                         const vehicle::Mounting& mounting, const nav::NavParams& params,
-                         std::optional<double> recorded_gravity_mps2, std::optional<nav::ImuFilterDelay> imu_delay) {
+NavSpeed navigated_speed(std::span<const imu::ImuSample> samples, const parse::ParseResult& dump,
+                         const vehicle::Mounting& mounting, const nav::NavParams& params) {
   if (!mounting.valid) return {{}, "no valid mounting"};
   try {
-    const auto fixes = nav::gps_fixes(gps);
-    return checked_speed(
-        nav::navigate({samples, fixes.fixes, mounting.body_from_mpu, recorded_gravity_mps2, imu_delay}, params));
+    return checked_speed(nav::navigate(nav::dump_nav_input(samples, dump, mounting.body_from_mpu).input, params));
   } catch (const std::exception& e) {
     return {{}, std::string("navigation failed: ") + e.what()};
   }

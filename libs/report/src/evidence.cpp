@@ -14,8 +14,7 @@
 #include <bbx/event/capture.hpp>
 #include <bbx/event/nav_speed.hpp>
 #include <bbx/io/exit_code.hpp>
-#include <bbx/nav/gps_fix.hpp>
-#include <bbx/nav/recorded_gravity.hpp>
+#include <bbx/nav/dump_input.hpp>
 #include <bbx/parse/damage.hpp>
 #include <bbx/version.hpp>
 
@@ -66,11 +65,8 @@ void calibrate(Evidence& e, const ReportParams& params) {
 }
 
 void navigate(Evidence& e) {
-  const auto gps = nav::gps_fixes(e.dump.gps.records);
   try {
-    e.nav = nav::navigate({e.samples, gps.fixes, e.mounting.body_from_mpu, nav::recorded_gravity_mps2(e.dump),
-                           nav::imu_filter_delay(e.dump)},
-                          e.nav_params);
+    e.nav = nav::navigate(nav::dump_nav_input(e.samples, e.dump, e.mounting.body_from_mpu).input, e.nav_params);
   } catch (const std::exception& ex) {
     e.nav_problem = std::string("navigation failed: ") + ex.what();
   }

@@ -2,9 +2,8 @@
 // The seam between libs/nav and the event analysis (docs/bbx-event.md "Speed source"): the
 // GPS-aided inertial speed (RTS smoothed, with its 1-sigma) as the SpeedSeries analyze() takes.
 // libs/event depends on libs/nav, never the reverse.
-//   const auto nav = bbx::event::navigated_speed(calibrated, dump.gps.records, mounting);
+//   const auto nav = bbx::event::navigated_speed(calibrated, dump, mounting);
 //   auto a = bbx::event::analyze(calibrated, dump.gps.records, info, mounting, {}, nav.series);
-#include <optional>
 #include <span>
 #include <string>
 
@@ -29,13 +28,11 @@ struct NavSpeed {
 /// states, gives an empty series and the reason.
 [[nodiscard]] NavSpeed checked_speed(const nav::NavResult& result);
 
-/// Runs bbx::nav::navigate on the calibrated samples, then checked_speed. Never throws on data: a
+/// Runs bbx::nav::navigate on the dump's calibrated samples (bbx::nav::dump_nav_input: its GPS,
+/// recorded gravity and DLPF delays, as bbx-nav), then checked_speed. Never throws on data: a
 /// navigation that throws gives an empty series and the reason.
-[[nodiscard]] NavSpeed navigated_speed(std::span<const imu::ImuSample> samples,
-                                       std::span<const parse::GpsRecord> gps, const vehicle::Mounting& mounting,
-                                       const nav::NavParams& params = {},
-                                       std::optional<double> recorded_gravity_mps2 = std::nullopt,
-                                       std::optional<nav::ImuFilterDelay> imu_delay = std::nullopt);
+[[nodiscard]] NavSpeed navigated_speed(std::span<const imu::ImuSample> samples, const parse::ParseResult& dump,
+                                       const vehicle::Mounting& mounting, const nav::NavParams& params = {});
 
 /// The limitation to list when the navigated speed was asked for and failed ("" when it did not).
 [[nodiscard]] std::string speed_fallback_limitation(const NavSpeed& speed);

@@ -2,7 +2,9 @@
 // Where the pre-crash speed and the speed at time zero come from (bbx-event and bbx-report
 // --speed-source; docs/bbx-event.md "Speed source").
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace bbx::event {
 
@@ -12,5 +14,7 @@ enum class SpeedSource { navigation, gps };
 
 /// "nav" / "gps"; nullopt for anything else.
 [[nodiscard]] std::optional<SpeedSource> speed_source_from_name(std::string_view name);
+/// Every name speed_source_from_name takes, for the CLIs' checks.
+[[nodiscard]] std::vector<std::string> speed_source_names();
 
 }  // namespace bbx::event
