@@ -22,7 +22,9 @@ struct PriorDraw {
 
 struct DrawnDrive {
   Drive drive;
-  bbx::nav::NavParams params;  ///< the given ones, with the drawn declination as the reference
+  /// The given ones, with the drawn declination as the reference and the constraint and GPS white
+  /// noise set to the truth's (simulate_drive_from_priors).
+  bbx::nav::NavParams params;
   PriorDraw draw;
 };
 
@@ -40,10 +42,11 @@ struct DrawnDrive {
 ///   noise (along and across the track alike, as gps_velocity_sigma_mps and
 ///   gps_velocity_cross_sigma_mps by default);
 /// - magnetometer white noise per sample that makes mag_heading_sigma_deg per block.
-/// Not drawn from the model, the scenario's: the vibration (the navigator's accelerometer noise
-/// is white, measured on the rests), the vehicle's zero side slip (the constraint allows
-/// nhc_sigma_mps) and the GPS white position part (gps_white_sigma_m; the simulator has only
-/// the NMEA rounding).
+/// Two noises the simulator cannot draw from the model are set in the returned parameters to the
+/// truth's instead: nhc_sigma_mps to the white-equivalent of the simulated car's lateral and
+/// vertical body velocity (it has no side slip), gps_white_sigma_m to the NMEA altitude rounding.
+/// Not in the model and left as simulated: the vibration (the navigator's accelerometer noise is
+/// white, at its level on the rests).
 /// Without the noise part the simulator's sensors are better than the model on most counts (exact
 /// course, 0.27 deg of magnetometer noise per block against 3) and worse on one (vertical error
 /// 3.0 m against VDOP 1.4 x UERE 1.7 = 2.4 m); docs/nav.md "Measured" gives both runs.

@@ -4,7 +4,7 @@
 // (measurements.cpp), which the smoother holds too, so it cannot carry the aligned heading back
 // across it: the samples before it kept the guess. A car parked facing 240 deg kept 301 deg with
 // an 8.5 deg sigma until it reached 3 m/s, and on 16 straight braking drives with a Doppler-noisy
-// receiver the heading NEES was 20 (tests/nav/smooth_drive_test.cpp has the drive). Offline the
+// receiver the heading NEES was 20 (tests/nav/drives_test.cpp, the noisy-course drives). Offline the
 // whole record is known: one forward pass finds the alignment, x0's heading is turned by what the
 // updates up to it corrected (a rotation about the vertical commutes with the body-frame
 // integration) and takes the aligned sigma, and the heading counts as measured from the start.

@@ -153,8 +153,9 @@ void gps_updates(const Prepared& in, const NavParams& prm, const BlockSummary& b
         reset = true;
         u = kalman_update<2>(x, P, r, H, Rm, gate);  // x is unchanged by the rejected update
         c.gps_position_rejected_run = 0;
+        if (c.accepted[m_gps_reset] == 0) c.gps_first_reset_t_s = e.t_epoch_s;
+        c.gps_last_reset_t_s = e.t_epoch_s;
         c.accepted[m_gps_reset] += 1;
-        c.gps_reset_t_s.push_back(e.t_epoch_s);
       }
       count<2>(c, m_gps_position, u);
     }
@@ -298,8 +299,8 @@ void mag_update(const Prepared& in, const NavParams& prm, const BlockSummary& bl
   // The true field's azimuth is the reference's plus the bias state: r = az_ref + b - az(R m),
   // H_b = -1 (docs/nav.md "State"). H_theta is taken at the predicted field R' Rz(b) ref, not at
   // the measured m: the measured one carries the noise that is in r too, and the pair biased the
-  // tilt (errors in variables: +0.5 deg of roll over a hill climb whose magnetometer noise was
-  // the 3 deg per block the filter assumes).
+  // tilt (errors in variables: a mean roll error of +0.47 deg over 16 hill climbs whose
+  // magnetometer noise was the 3 deg per block the filter assumes).
   const double psi_err = wrap_pi(std::atan2(ref.y(), ref.x()) + x.mag_azimuth_bias_rad - measured.rad);
   const Vec3 predicted_body = R.transpose() * (Eigen::AngleAxisd(x.mag_azimuth_bias_rad, Vec3::UnitZ()) * ref);
   Jacobian<1> H = Jacobian<1>::Zero();

@@ -136,11 +136,12 @@ NavResult navigate(const NavInput& input, const NavParams& params) {
   r.mag_azimuth_bias_sigma_deg = std::sqrt(std::max(0.0, sm.mag_azimuth_bias_var)) * deg;
   r.gps_time_offset_s = sm.nodes[0].gps_time_offset_s;
   r.gps_time_offset_sigma_s = std::sqrt(std::max(0.0, sm.gps_time_offset_var));
-  if (const auto& t = fwd.counts.gps_reset_t_s; !t.empty())
+  if (const auto& c = fwd.counts; c.accepted[m_gps_reset] > 0)
     s.warnings.push_back(fmt::format("GPS: the filter diverged and was reset {} times (first at t = {:.2f} s, last at {:.2f} s) after "
                                      "{} consecutive fixes failed the gate: before each reset the estimate was wrong with a "
                                      "small sigma; gps_divergence_reset in the counts",
-                                     t.size(), t.front(), t.back(), params.gps_reset_rejections));
+                                     c.accepted[m_gps_reset], c.gps_first_reset_t_s, c.gps_last_reset_t_s,
+                                     params.gps_reset_rejections));
   if (sm.fallbacks > 0)
     s.warnings.push_back(fmt::format("smoother: {} blocks kept the forward estimate (singular prediction covariance)", sm.fallbacks));
   r.warnings = std::move(s.warnings);

@@ -92,7 +92,8 @@ struct Counts {
   std::array<std::size_t, m_count> dof{};
   /// Consecutive valid fixes whose position failed the gate (NavParams::gps_reset_rejections).
   std::size_t gps_position_rejected_run = 0;
-  std::vector<double> gps_reset_t_s;  ///< epoch times of the divergence resets
+  /// Epoch times of the first and the last divergence reset (their count: accepted[m_gps_reset]).
+  double gps_first_reset_t_s = 0.0, gps_last_reset_t_s = 0.0;
 };
 
 /// Initial measurement noise sigmas from the parameters (noise_adapt.cpp).
