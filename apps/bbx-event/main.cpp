@@ -16,6 +16,7 @@
 #include <bbx/event/capture.hpp>
 #include <bbx/event/nav_speed.hpp>
 #include <bbx/event/report.hpp>
+#include <bbx/event/speed_source.hpp>
 #include <bbx/io/input.hpp>
 #include <bbx/io/output.hpp>
 #include <bbx/parse/damage.hpp>

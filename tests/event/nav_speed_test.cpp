@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <bbx/event/nav_speed.hpp>
+#include <bbx/event/speed_source.hpp>
 
 namespace {
 

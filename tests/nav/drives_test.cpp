@@ -138,7 +138,11 @@ TEST_P(Drives, NoiseFromRestsMatchesTheSimulatedNoise) {
 // (heading_carry_back.cpp). Before the alignment existed the launch settled 40 deg off with a
 // 1.2 deg sigma. Scored from 10 s like the drives above: the heading within 1 deg RMS, the speed
 // within 0.3 km/h RMS.
-void expect_course_heading(const navtest::Drive& d, const char* label) {
+// NEES bound: per_second, chi2(3 k) / k with k = one sample per second of the scored window (the
+// attitude covariance not too small for its errors); otherwise one draw per drive.
+enum class NeesBound { per_second, one_draw };
+
+void expect_course_heading(const navtest::Drive& d, const char* label, NeesBound bound) {
   auto params = navtest::sim_params();
   params.use_magnetometer = false;
   const auto r = bbx::nav::navigate(navtest::nav_input(d), params);
@@ -150,13 +154,13 @@ void expect_course_heading(const navtest::Drive& d, const char* label) {
   EXPECT_LE(s.heading_rms_deg, 1.0);
   EXPECT_LE(s.speed_rms_kmh, 0.3);
   EXPECT_LE(s.position_rms_m, 5.0);
-  // One drive's attitude error is one draw (consistency_test.cpp): its time-averaged NEES against
-  // the upper 97.5 % point of chi2(3), 9.35.
-  EXPECT_LE(s.nees_mean, 9.35);
+  const double k_indep = s.window_s;
+  // One draw: the upper 97.5 % point of chi2(3).
+  EXPECT_LE(s.nees_mean, bound == NeesBound::per_second ? navtest::chi2_quantile(3.0 * k_indep, 1.959964) / k_indep : 9.35);
 }
 
 TEST_P(Drives, WithoutTheMagnetometerTheCourseAlignsTheHeading) {
-  expect_course_heading(navtest::simulate_drive(GetParam()), "no magnetometer, smoothed");
+  expect_course_heading(navtest::simulate_drive(GetParam()), "no magnetometer, smoothed", NeesBound::per_second);
 }
 
 // The same with a receiver whose course is noisy (Doppler velocity noise 0.15 m/s per axis, the
@@ -167,7 +171,11 @@ TEST_P(Drives, WithoutTheMagnetometerANoisyCourseAlignsTheHeading) {
   auto scenario = navtest::load_drive_scenario(GetParam());
   scenario.gps.speed_sigma_mps = 0.0;
   scenario.gps.velocity_sigma_mps = navtest::sim_params().gps_velocity_sigma_mps;
-  expect_course_heading(navtest::simulate_scenario(scenario), "no magnetometer, Doppler course, smoothed");
+  // One drive's attitude error is one draw (consistency_test.cpp), not one per second (braking:
+  // 4.8 against the per-second 3.9, its pitch axis 3.9 from the simulated receiver's vertical
+  // error, docs/nav.md "Measured").
+  expect_course_heading(navtest::simulate_scenario(scenario), "no magnetometer, Doppler course, smoothed",
+                        NeesBound::one_draw);
 }
 
 INSTANTIATE_TEST_SUITE_P(Nav, Drives,

@@ -41,16 +41,16 @@ void carry_back_course_heading(Setup& s, const NavParams& prm) {
   p.x0.q = (Eigen::AngleAxisd(turn, Vec3::UnitZ()) * p.x0.q).normalized();
   // The aligned heading's variance: the attitude covariance about the vertical (body frame).
   const Vec3 up_body = n.filtered.q.conjugate() * Vec3::UnitZ();
-  const double aligned_var = up_body.dot(n.p_filt.unpack().block<3, 3>(ia, ia) * up_body);
   const double old_var = p.x0_heading_sigma_rad * p.x0_heading_sigma_rad;
-  p.p0(ia + 2, ia + 2) += std::min(aligned_var, old_var) - old_var;
-  p.x0_heading_sigma_rad = std::sqrt(std::min(aligned_var, old_var));
+  const double var = std::min(old_var, up_body.dot(n.p_filt.unpack().block<3, 3>(ia, ia) * up_body));
+  p.p0(ia + 2, ia + 2) += var - old_var;
+  p.x0_heading_sigma_rad = std::sqrt(var);
   p.x0_heading_carried_back = true;
   std::erase(s.warnings, std::string(kUnknownInitialHeading));
   s.warnings.push_back(fmt::format(
       "no magnetometer heading at the start: the heading of the GPS course at {:.2f} s ({:.1f} deg sigma) is carried "
       "back to the start (the car turned only as the gyro says before it)",
-      p.t_s[n.sample], std::sqrt(std::min(aligned_var, old_var)) * 180.0 / std::numbers::pi));
+      p.t_s[n.sample], p.x0_heading_sigma_rad * 180.0 / std::numbers::pi));
 }
 
 }  // namespace bbx::nav::detail

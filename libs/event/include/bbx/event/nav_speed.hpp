@@ -8,7 +8,6 @@
 #include <string>
 
 #include <bbx/event/analysis.hpp>
-#include <bbx/event/speed_source.hpp>
 #include <bbx/imu/sample.hpp>
 #include <bbx/nav/navigate.hpp>
 #include <bbx/parse/dump.hpp>
